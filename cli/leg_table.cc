@@ -1,6 +1,7 @@
 // Leg POCs once per leg: the enumeration reuses them for every mechanism.
 #include "cli/leg_table.h"
 
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "engine/chain_notation.h"
 #include "engine/error.h"
 #include "engine/leg_closure.h"
+#include "engine/mechanism.h"
 
 namespace pocsynth::cli {
 
@@ -38,10 +40,14 @@ JobLegs BuildJobLegs(int max_joints, const std::vector<std::string>& extra_chain
   const std::size_t n = job.generated.size();
   job.table.specs.resize(n);
   job.table.summaries.resize(n);
+  std::vector<std::optional<engine::Closure>> closures(n);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
     job.table.specs[i] = job.generated[i].spec;
     job.table.summaries[i] = enumerate::SummariseLeg(job.generated[i].spec);
+    closures[i].emplace(engine::LegClauseClosure(job.generated[i].spec));
   });
+  job.table.closures.reserve(n);
+  for (auto& closure : closures) job.table.closures.push_back(std::move(*closure));
   return job;
 }
 

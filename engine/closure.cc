@@ -2,7 +2,6 @@
 #include "engine/closure.h"
 
 #include <algorithm>
-#include <set>
 
 #include <fmt/format.h>
 
@@ -27,6 +26,11 @@ const char* RelationWord(Relation relation) {
 
 }  // namespace
 
+void Closure::BitTable::Reset(int nodes) {
+  words_ = (nodes + 63) / 64;
+  rows_.assign(static_cast<std::size_t>(nodes) * words_, 0);
+}
+
 Closure::Closure(std::vector<JointType> types, std::vector<std::string> names)
     : types_(std::move(types)),
       names_(std::move(names)),
@@ -37,6 +41,50 @@ Closure::Closure(std::vector<JointType> types, std::vector<std::string> names)
       in_point_(types_.size(), 0),
       in_plane_(types_.size(), 0) {
   POCSYNTH_CHECK(types_.size() == names_.size());
+  RebuildTables();
+}
+
+Closure Closure::DisjointUnion(const std::vector<const Closure*>& parts) {
+  std::vector<JointType> types;
+  std::vector<int> leg_offsets;
+  for (const Closure* part : parts) {
+    POCSYNTH_CHECK(!part->assume_generic_planes_);
+    leg_offsets.push_back(static_cast<int>(types.size()));
+    types.insert(types.end(), part->types_.begin(), part->types_.end());
+  }
+  // Names are formatted only for a message, not stored per joint.
+  const std::size_t n = types.size();
+  Closure out(std::move(types), std::vector<std::string>(n));
+  out.names_.clear();
+  out.leg_offsets_ = std::move(leg_offsets);
+  const int total = out.size();
+  int offset = 0;
+  for (const Closure* part : parts) {
+    const int n = part->size();
+    // Joint nodes keep their order and stay below every normal node, so the
+    // smallest member of each class is still its root.
+    auto node = [&](int x) { return x < n ? offset + x : total + offset + (x - n); };
+    for (int x = 0; x < 2 * n; ++x) out.direction_.SetParent(node(x), node(part->direction_.Parent(x)));
+    for (int j = 0; j < n; ++j) {
+      out.line_.SetParent(offset + j, offset + part->line_.Parent(j));
+      out.point_.SetParent(offset + j, offset + part->point_.Parent(j));
+      out.plane_.SetParent(offset + j, offset + part->plane_.Parent(j));
+      out.in_point_[offset + j] = part->in_point_[j];
+      out.in_plane_[offset + j] = part->in_plane_[j];
+    }
+    for (const auto& [x, y] : part->perpendicular_) out.perpendicular_.push_back({node(x), node(y)});
+    for (const auto& [x, y] : part->not_parallel_) out.not_parallel_.push_back({node(x), node(y)});
+    offset += n;
+  }
+  out.RebuildTables();
+  return out;
+}
+
+std::string Closure::name(int j) const {
+  if (leg_offsets_.empty()) return names_[j];
+  int leg = static_cast<int>(leg_offsets_.size()) - 1;
+  while (leg > 0 && leg_offsets_[leg] > j) --leg;
+  return JointRef{leg, j - leg_offsets_[leg]}.ToString();
 }
 
 bool Closure::Coaxial(int a, int b) const {
@@ -51,14 +99,7 @@ bool Closure::CommonPoint(int a, int b) const {
 }
 
 bool Closure::Perpendicular(int a, int b) const {
-  const int da = direction_.Find(a);
-  const int db = direction_.Find(b);
-  for (const auto& [x, y] : perpendicular_) {
-    const int fx = direction_.Find(x);
-    const int fy = direction_.Find(y);
-    if ((fx == da && fy == db) || (fx == db && fy == da)) return true;
-  }
-  return false;
+  return perpendicular_table_.Test(direction_.Find(a), direction_.Find(b));
 }
 
 bool Closure::Coplanar(int a, int b) const {
@@ -75,29 +116,54 @@ Relation Closure::DisplayCode(int a, int b) const {
 }
 
 std::vector<std::pair<int, int>> Closure::PerpendicularPairs() const {
-  std::set<std::pair<int, int>> pairs;
-  for (const auto& [x, y] : perpendicular_) {
-    const int fx = direction_.Find(x);
-    const int fy = direction_.Find(y);
-    pairs.insert({std::min(fx, fy), std::max(fx, fy)});
+  std::vector<std::pair<int, int>> pairs;
+  const int nodes = direction_.size();
+  for (int x = 0; x < nodes; ++x) {
+    if (direction_.Find(x) != x) continue;
+    for (int y = x + 1; y < nodes; ++y) {
+      if (perpendicular_table_.Test(x, y)) pairs.push_back({x, y});
+    }
   }
-  return {pairs.begin(), pairs.end()};
+  return pairs;
 }
 
 std::vector<std::pair<int, int>> Closure::NotParallelPairs() const {
-  std::set<std::pair<int, int>> pairs;
+  std::vector<std::pair<int, int>> pairs;
   for (const auto& [x, y] : not_parallel_) {
     const int fx = direction_.Find(x);
     const int fy = direction_.Find(y);
-    pairs.insert({std::min(fx, fy), std::max(fx, fy)});
+    pairs.push_back({std::min(fx, fy), std::max(fx, fy)});
   }
-  return {pairs.begin(), pairs.end()};
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
 }
 
-void Closure::Contradiction(const std::string& where, const std::string& stated,
+std::string Closure::Describe(const Stated& stated) const {
+  switch (stated.kind) {
+    case Stated::Kind::kRelation:
+      return fmt::format("{} between {} and {}", RelationWord(stated.relation),
+                         name(stated.a), name(stated.b));
+    case Stated::Kind::kNotParallel:
+      return fmt::format("non-parallel {} and {}", name(stated.a), name(stated.b));
+    case Stated::Kind::kArrangement: {
+      std::string text = fmt::format("{} between", RelationWord(stated.relation));
+      for (std::size_t i = 0; i < stated.pairs->size(); ++i) {
+        const auto& [a, b] = (*stated.pairs)[i];
+        text += fmt::format("{} {} and {}", i == 0 ? "" : ",", name(a), name(b));
+      }
+      return text;
+    }
+    case Stated::Kind::kGenericPlanes:
+      break;
+  }
+  return "the axes of each coplanar class in general position within their plane";
+}
+
+void Closure::Contradiction(const std::string& where, const Stated& stated,
                             const std::string& detail) const {
-  throw InvalidMechanism(
-      fmt::format("{}: {} contradicts the other relations ({})", where, stated, detail));
+  throw InvalidMechanism(fmt::format("{}: {} contradicts the other relations ({})", where,
+                                     Describe(stated), detail));
 }
 
 bool Closure::UnionPoint(int a, int b) {
@@ -121,96 +187,140 @@ bool Closure::UnionPlane(int a, int b) {
   return changed;
 }
 
-void Closure::Add(int a, int b, Relation relation, const std::string& where) {
+bool Closure::Apply(int a, int b, Relation relation, const std::string& where,
+                    const Stated& stated) {
   POCSYNTH_CHECK(a >= 0 && a < size() && b >= 0 && b < size());
-  const std::string stated = fmt::format("{} between {} and {}", RelationWord(relation),
-                                         names_[a], names_[b]);
   if (a == b) {
-    if (relation == Relation::kArbitrary) return;
+    if (relation == Relation::kArbitrary) return false;
     Contradiction(where, stated, "a joint cannot be related to itself");
   }
   const bool a_prismatic = types_[a] == JointType::kPrismatic;
   const bool b_prismatic = types_[b] == JointType::kPrismatic;
+  // The closure is a fixpoint after every call, so a relation that already
+  // holds needs no new round (most clauses of a closed leg matrix).
   switch (relation) {
     case Relation::kArbitrary:
-      return;
+      return false;
     case Relation::kParallel:
-      direction_.Union(a, b);
-      break;
+      return direction_.Union(a, b);
     case Relation::kCoaxial:
-      direction_.Union(a, b);
-      if (!a_prismatic && !b_prismatic) line_.Union(a, b);
-      break;
+      if (!a_prismatic && !b_prismatic) {
+        if (line_.Same(a, b)) return false;
+        line_.Union(a, b);
+        direction_.Union(a, b);
+        return true;
+      }
+      return direction_.Union(a, b);
     case Relation::kPerpendicular:
+      if (Perpendicular(a, b)) return false;
       perpendicular_.push_back({a, b});
-      break;
+      return true;
     case Relation::kCommonPoint:
       if (a_prismatic || b_prismatic) {
         throw InvalidMechanism(fmt::format(
-            "{}: common point with a prismatic joint has no meaning ({})", where, stated));
+            "{}: common point with a prismatic joint has no meaning ({})", where,
+            Describe(stated)));
       }
-      UnionPoint(a, b);
-      break;
+      return UnionPoint(a, b);
     case Relation::kCoplanar:
-      UnionPlane(a, b);
-      break;
+      return UnionPlane(a, b);
   }
-  Saturate(where, stated);
+  return false;
+}
+
+void Closure::Add(int a, int b, Relation relation, const std::string& where) {
+  const Stated stated{Stated::Kind::kRelation, relation, a, b};
+  if (Apply(a, b, relation, where, stated)) Saturate(where, stated);
+}
+
+void Closure::AddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
+                             const std::vector<std::pair<int, int>>& not_parallel,
+                             const std::string& where) {
+  const Stated stated{Stated::Kind::kArrangement, relation, 0, 0, &pairs};
+  bool changed = false;
+  for (const auto& [a, b] : pairs) changed |= Apply(a, b, relation, where, stated);
+  for (const auto& pair : not_parallel) not_parallel_.push_back(pair);
+  if (changed || !not_parallel.empty()) Saturate(where, stated);
 }
 
 void Closure::RequireNotParallel(int a, int b, const std::string& where) {
   not_parallel_.push_back({a, b});
-  Saturate(where, fmt::format("non-parallel {} and {}", names_[a], names_[b]));
-}
-
-bool Closure::KnownNotParallel(int x, int y) const {
-  for (const auto& [a, b] : not_parallel_) {
-    const int fa = direction_.Find(a);
-    const int fb = direction_.Find(b);
-    if ((fa == x && fb == y) || (fa == y && fb == x)) return true;
-  }
-  if (!assume_generic_planes_) return false;
-  // Axes of one coplanar class are generic lines of that plane: not parallel
-  // unless stated (the paper's 3-RRC base, written with code 5, is a
-  // triangle). Only assumed in Finalize, once every stated relation is in,
-  // so that the assumption never precedes a relation that contradicts it.
-  for (int a = 0; a < size(); ++a) {
-    if (!in_plane_[a] || direction_.Find(a) != x) continue;
-    for (int b = 0; b < size(); ++b) {
-      if (in_plane_[b] && direction_.Find(b) == y && plane_.Same(a, b)) return true;
-    }
-  }
-  return false;
+  Saturate(where, {Stated::Kind::kNotParallel, Relation::kArbitrary, a, b});
 }
 
 void Closure::Finalize() {
   if (assume_generic_planes_) return;
   assume_generic_planes_ = true;
-  Saturate("closure",
-           "the axes of each coplanar class in general position within their plane");
+  Saturate("closure", {Stated::Kind::kGenericPlanes});
 }
 
-void Closure::Saturate(const std::string& where, const std::string& stated) {
+void Closure::RebuildTables() {
+  const int nodes = direction_.size();
+  perpendicular_table_.Reset(nodes);
+  for (const auto& [x, y] : perpendicular_) {
+    perpendicular_table_.Set(direction_.Find(x), direction_.Find(y));
+  }
+  not_parallel_table_.Reset(nodes);
+  for (const auto& [x, y] : not_parallel_) {
+    not_parallel_table_.Set(direction_.Find(x), direction_.Find(y));
+  }
+  if (!assume_generic_planes_) return;
+  // Axes of one coplanar class are generic lines of that plane: not parallel
+  // unless stated (the paper's 3-RRC base, written with code 5, is a
+  // triangle). Only assumed in Finalize, once every stated relation is in,
+  // so that the assumption never precedes a relation that contradicts it.
   const int n = size();
+  for (int a = 0; a < n; ++a) {
+    if (!in_plane_[a]) continue;
+    for (int b = a + 1; b < n; ++b) {
+      if (!in_plane_[b] || !plane_.Same(a, b)) continue;
+      const int x = direction_.Find(a);
+      const int y = direction_.Find(b);
+      if (x != y) not_parallel_table_.Set(x, y);
+    }
+  }
+}
+
+void Closure::Saturate(const std::string& where, const Stated& stated) {
+  const int n = size();
+  const int nodes = direction_.size();
+  // Class roots as of the start of a round. A union later in the round can
+  // only make a premise read from them miss (classes only grow), never hold
+  // falsely, and any union starts another round; actions re-check for real.
+  std::vector<int>& direction_root = scratch_direction_root_;
+  std::vector<int>& line_root = scratch_line_root_;
+  std::vector<int>& point_root = scratch_point_root_;
+  std::vector<int>& plane_root = scratch_plane_root_;
+  std::vector<int>& candidates = scratch_candidates_;
+  direction_root.resize(nodes);
+  line_root.resize(n);
+  point_root.resize(n);
+  plane_root.resize(n);
   bool changed = true;
   while (changed) {
     changed = false;
+    RebuildTables();
+    for (int x = 0; x < nodes; ++x) direction_root[x] = direction_.Find(x);
+    for (int j = 0; j < n; ++j) {
+      line_root[j] = types_[j] == JointType::kRevolute ? line_.Find(j) : -1 - j;
+      point_root[j] = in_point_[j] ? point_.Find(j) : -1;
+      plane_root[j] = in_plane_[j] ? plane_.Find(j) : -1;
+    }
     // Coaxial lines are one line: they share point and plane classes.
     for (int i = 0; i < n; ++i) {
-      if (types_[i] != JointType::kRevolute) continue;
+      if (line_root[i] < 0) continue;
       for (int j = i + 1; j < n; ++j) {
-        if (types_[j] != JointType::kRevolute || !line_.Same(i, j)) continue;
+        if (line_root[j] != line_root[i]) continue;
         if ((in_point_[i] || in_point_[j]) && !CommonPoint(i, j)) changed |= UnionPoint(i, j);
         if ((in_plane_[i] || in_plane_[j]) && !Coplanar(i, j)) changed |= UnionPlane(i, j);
       }
     }
     // Parallel lines through one common point are coaxial.
     for (int i = 0; i < n; ++i) {
+      if (point_root[i] < 0) continue;
       for (int j = i + 1; j < n; ++j) {
-        if (CommonPoint(i, j) && direction_.Same(i, j) && !line_.Same(i, j)) {
-          line_.Union(i, j);
-          changed = true;
-        }
+        if (point_root[j] != point_root[i] || direction_root[j] != direction_root[i]) continue;
+        if (line_root[j] != line_root[i] && line_.Union(i, j)) changed = true;
       }
     }
     // A line through a point of a plane, with its direction in the plane,
@@ -219,7 +329,7 @@ void Closure::Saturate(const std::string& where, const std::string& stated) {
     // the class (only if it is in no other plane class: an axis belongs to
     // at most one).
     for (int i = 0; i < n; ++i) {
-      if (types_[i] != JointType::kRevolute || in_plane_[i] || !in_point_[i]) continue;
+      if (types_[i] != JointType::kRevolute || in_plane_[i] || point_root[i] < 0) continue;
       for (int j = 0; j < n; ++j) {
         if (j == i || !in_plane_[j] || !CommonPoint(i, j)) continue;
         if (Perpendicular(i, n + plane_.Find(j))) {
@@ -238,54 +348,59 @@ void Closure::Saturate(const std::string& where, const std::string& stated) {
         changed = true;
       }
     }
-    // Perpendicular pairs on direction classes; a class normal to itself is
-    // a contradiction (this also catches a fourth mutually perpendicular one).
-    std::set<std::pair<int, int>> perpendicular;
+    // A class normal to itself is a contradiction (this also catches a
+    // fourth mutually perpendicular direction, through the common normal).
     for (const auto& [x, y] : perpendicular_) {
-      const int fx = direction_.Find(x);
-      const int fy = direction_.Find(y);
-      if (fx == fy) {
-        Contradiction(where, stated,
-                      "a direction would be perpendicular to itself");
+      if (direction_.Same(x, y)) {
+        Contradiction(where, stated, "a direction would be perpendicular to itself");
       }
-      perpendicular.insert({std::min(fx, fy), std::max(fx, fy)});
     }
-    // Common normal: two classes normal to the same two non-parallel classes
-    // are parallel.
-    std::vector<std::vector<int>> neighbours(direction_.size());
-    for (const auto& [x, y] : perpendicular) {
-      neighbours[x].push_back(y);
-      neighbours[y].push_back(x);
-    }
-    for (auto& list : neighbours) std::sort(list.begin(), list.end());
-    for (int x = 0; x < direction_.size() && !changed; ++x) {
-      if (neighbours[x].size() < 2) continue;
-      for (int y = x + 1; y < direction_.size() && !changed; ++y) {
-        if (neighbours[y].size() < 2) continue;
-        std::vector<int> common;
-        std::set_intersection(neighbours[x].begin(), neighbours[x].end(),
-                              neighbours[y].begin(), neighbours[y].end(),
-                              std::back_inserter(common));
-        // X and Y normal to A and B means X || Y or A || B; only when A and
-        // B are known not to be parallel is X || Y forced.
-        bool forced = false;
-        for (std::size_t p = 0; p < common.size() && !forced; ++p) {
-          for (std::size_t q = p + 1; q < common.size() && !forced; ++q) {
-            forced = perpendicular.count({std::min(common[p], common[q]),
-                                          std::max(common[p], common[q])}) > 0 ||
-                     KnownNotParallel(common[p], common[q]);
+    if (!changed) {
+      RebuildTables();
+      // Common normal: two classes normal to the same two non-parallel
+      // classes are parallel. X and Y normal to A and B means X || Y or
+      // A || B; only when A and B are known not to be parallel
+      // (perpendicular, or a coplanar preset or plane) is X || Y forced.
+      const int words = perpendicular_table_.words();
+      auto popcount = [words](const std::uint64_t* row) {
+        int count = 0;
+        for (int w = 0; w < words; ++w) count += __builtin_popcountll(row[w]);
+        return count;
+      };
+      candidates.clear();
+      for (int x = 0; x < nodes; ++x) {
+        if (popcount(perpendicular_table_.Row(x)) >= 2) candidates.push_back(x);
+      }
+      for (std::size_t cx = 0; cx < candidates.size() && !changed; ++cx) {
+        const int x = candidates[cx];
+        const std::uint64_t* px = perpendicular_table_.Row(x);
+        for (std::size_t cy = cx + 1; cy < candidates.size() && !changed; ++cy) {
+          const int y = candidates[cy];
+          const std::uint64_t* py = perpendicular_table_.Row(y);
+          bool forced = false;
+          for (int w = 0; w < words && !forced; ++w) {
+            std::uint64_t common = px[w] & py[w];
+            while (common != 0 && !forced) {
+              const int a = 64 * w + __builtin_ctzll(common);
+              common &= common - 1;
+              const std::uint64_t* pa = perpendicular_table_.Row(a);
+              const std::uint64_t* na = not_parallel_table_.Row(a);
+              for (int v = 0; v < words && !forced; ++v) {
+                forced = ((pa[v] | na[v]) & px[v] & py[v]) != 0;
+              }
+            }
           }
-        }
-        if (forced) {
-          direction_.Union(x, y);
-          changed = true;
+          if (forced) {
+            direction_.Union(x, y);
+            changed = true;
+          }
         }
       }
     }
     for (const auto& [x, y] : not_parallel_) {
       if (direction_.Same(x, y)) {
         Contradiction(where, stated,
-                      fmt::format("{} and {} must not be parallel", names_[x], names_[y]));
+                      fmt::format("{} and {} must not be parallel", name(x), name(y)));
       }
     }
   }

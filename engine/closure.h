@@ -2,6 +2,7 @@
 // of joint axes from the stated relations and detects contradictions.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,10 +34,25 @@ class Closure {
   /// `names[i]` names joint i in messages ("joint 3", "L2.J3").
   Closure(std::vector<JointType> types, std::vector<std::string> names);
 
+  /// The closure of independent parts side by side (joint i of part p
+  /// becomes joint offset_p + i, offsets in part order), exactly as if each
+  /// part's relations had been stated on the union: no rule relates joints
+  /// of two parts that share no relation. Parts must not be finalized.
+  /// Joint i of part p is named like a mechanism's, "L<p+1>.J<i+1>".
+  static Closure DisjointUnion(const std::vector<const Closure*>& parts);
+
   /// States a relation between joints a and b. Throws InvalidMechanism,
   /// naming `where`, when it contradicts what is known or has no meaning
   /// (common point with a prismatic joint).
+  /// A relation that already holds changes nothing and costs a few lookups.
   void Add(int a, int b, Relation relation, const std::string& where);
+  /// States the relations of one base or platform arrangement (`relation`
+  /// on every pair, and `not_parallel` pairs), then closes once: the same
+  /// closure as stating them one by one, in one fixpoint instead of one per
+  /// relation. Throws InvalidMechanism, naming `where`, on a contradiction.
+  void AddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
+                      const std::vector<std::pair<int, int>>& not_parallel,
+                      const std::string& where);
   /// States that the directions of a and b are not parallel (coplanar preset).
   void RequireNotParallel(int a, int b, const std::string& where);
   /// Called once every relation is stated: assumes the axes of a coplanar
@@ -46,7 +62,7 @@ class Closure {
 
   int size() const { return static_cast<int>(types_.size()); }
   JointType type(int j) const { return types_[j]; }
-  const std::string& name(int j) const { return names_[j]; }
+  std::string name(int j) const;
 
   bool Parallel(int a, int b) const { return direction_.Same(a, b); }
   bool Coaxial(int a, int b) const;
@@ -75,16 +91,46 @@ class Closure {
   std::vector<std::pair<int, int>> NotParallelPairs() const;
 
  private:
-  void Saturate(const std::string& where, const std::string& stated);
-  [[noreturn]] void Contradiction(const std::string& where,
-                                  const std::string& stated,
+  /// What a Saturate call was triggered by; formatted only for a message.
+  struct Stated {
+    enum class Kind : std::uint8_t { kRelation, kNotParallel, kGenericPlanes, kArrangement } kind;
+    Relation relation = Relation::kArbitrary;
+    int a = 0;
+    int b = 0;
+    const std::vector<std::pair<int, int>>* pairs = nullptr;  // kArrangement
+  };
+  // Joins the classes `relation` asks for; false when it already held.
+  bool Apply(int a, int b, Relation relation, const std::string& where, const Stated& stated);
+  // Square bit matrix over direction nodes, rows of `words_` 64-bit words.
+  class BitTable {
+   public:
+    void Reset(int nodes);
+    void Set(int x, int y) {
+      rows_[x * words_ + y / 64] |= std::uint64_t{1} << (y % 64);
+      rows_[y * words_ + x / 64] |= std::uint64_t{1} << (x % 64);
+    }
+    bool Test(int x, int y) const { return (rows_[x * words_ + y / 64] >> (y % 64)) & 1U; }
+    const std::uint64_t* Row(int x) const { return rows_.data() + x * words_; }
+    int words() const { return words_; }
+
+   private:
+    int words_ = 0;
+    std::vector<std::uint64_t> rows_;
+  };
+
+  std::string Describe(const Stated& stated) const;
+  void Saturate(const std::string& where, const Stated& stated);
+  // Rebuilds perpendicular_table_ (and, for the common-normal rule,
+  // not_parallel_table_) on the current class representatives.
+  void RebuildTables();
+  [[noreturn]] void Contradiction(const std::string& where, const Stated& stated,
                                   const std::string& detail) const;
   bool UnionPoint(int a, int b);
-  bool KnownNotParallel(int x, int y) const;
   bool UnionPlane(int a, int b);
 
   std::vector<JointType> types_;
-  std::vector<std::string> names_;
+  std::vector<std::string> names_;  // empty when named by leg_offsets_
+  std::vector<int> leg_offsets_;    // first joint of each part (DisjointUnion)
   UnionFind direction_;  // nodes [0,n): joints; [n,2n): plane normals
   UnionFind line_;
   UnionFind point_;
@@ -94,6 +140,19 @@ class Closure {
   std::vector<char> in_plane_;
   std::vector<std::pair<int, int>> perpendicular_;  // direction nodes
   std::vector<std::pair<int, int>> not_parallel_;   // direction nodes
+  // Perpendicular / known-not-parallel classes, indexed by representatives
+  // as of the last RebuildTables: exact after every public call; inside
+  // Saturate a union can only make them miss a pair (the surviving root's
+  // row is a subset of the merged class's), never invent one, and the
+  // fixpoint loop rebuilds them before the next round.
+  BitTable perpendicular_table_;
+  BitTable not_parallel_table_;
+  // Saturate's working arrays, kept to avoid an allocation per round.
+  std::vector<int> scratch_direction_root_;
+  std::vector<int> scratch_line_root_;
+  std::vector<int> scratch_point_root_;
+  std::vector<int> scratch_plane_root_;
+  std::vector<int> scratch_candidates_;
 };
 
 }  // namespace pocsynth::engine

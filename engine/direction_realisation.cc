@@ -2,12 +2,12 @@
 // direction is drawn on the circle, to two it is their cross product.
 #include "engine/direction_realisation.h"
 
-#include <random>
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "engine/error.h"
+#include "engine/random.h"
 
 namespace pocsynth::engine {
 
@@ -15,66 +15,84 @@ namespace {
 
 constexpr int kAttempts = 64;
 
-Eigen::Vector3d RandomUnit(std::mt19937_64& rng) {
-  std::normal_distribution<double> normal;
+Eigen::Vector3d RandomUnit(Random& rng) {
   Eigen::Vector3d v;
   do {
-    v = {normal(rng), normal(rng), normal(rng)};
+    v = {rng.Normal(), rng.Normal(), rng.Normal()};
   } while (v.norm() < 1e-6);
   return v.normalized();
 }
 
-// One attempt; returns false if some class had no room left.
-bool TryRealise(const Closure& closure, std::mt19937_64& rng,
-                std::vector<Eigen::Vector3d>& vectors) {
-  const int nodes = closure.DirectionNodeCount();
+// The closure's direction classes and their perpendicularity graph, read
+// once per realisation (not once per attempt).
+struct ClassGraph {
   std::vector<int> classes;
+  std::vector<std::pair<int, int>> perpendicular;
+  std::vector<std::vector<int>> neighbours;
+};
+
+ClassGraph GraphOf(const Closure& closure) {
+  ClassGraph graph;
+  const int nodes = closure.DirectionNodeCount();
   for (int node = 0; node < nodes; ++node) {
-    if (closure.DirectionOfNode(node) == node) classes.push_back(node);
+    if (closure.DirectionOfNode(node) == node) graph.classes.push_back(node);
   }
-  const auto perpendicular = closure.PerpendicularPairs();
-  std::vector<std::vector<int>> neighbours(nodes);
-  for (const auto& [a, b] : perpendicular) {
-    neighbours[a].push_back(b);
-    neighbours[b].push_back(a);
+  graph.perpendicular = closure.PerpendicularPairs();
+  graph.neighbours.resize(nodes);
+  for (const auto& [a, b] : graph.perpendicular) {
+    graph.neighbours[a].push_back(b);
+    graph.neighbours[b].push_back(a);
   }
-  std::vector<char> done(nodes, 0);
-  for (std::size_t step = 0; step < classes.size(); ++step) {
+  return graph;
+}
+
+// Rank cut for the known normals of a class: they are unit vectors, either
+// independent (well above kGenericAngleTolerance apart) or parallel up to
+// round-off.
+constexpr double kNormalRankCut = 1e-9;
+
+// One attempt; returns false if some class had no room left.
+bool TryRealise(const Closure& closure, const ClassGraph& graph, Random& rng,
+                std::vector<Eigen::Vector3d>& vectors, std::vector<char>& done) {
+  const int nodes = closure.DirectionNodeCount();
+  done.assign(nodes, 0);
+  for (std::size_t step = 0; step < graph.classes.size(); ++step) {
     int best = -1, best_known = -1, best_degree = -1;
-    for (int c : classes) {
+    for (int c : graph.classes) {
       if (done[c]) continue;
       int known = 0;
-      for (int n : neighbours[c]) known += done[n];
-      const int degree = static_cast<int>(neighbours[c].size());
+      for (int n : graph.neighbours[c]) known += done[n];
+      const int degree = static_cast<int>(graph.neighbours[c].size());
       if (known > best_known || (known == best_known && degree > best_degree)) {
         best = c, best_known = known, best_degree = degree;
       }
     }
-    Eigen::Matrix3Xd normals(3, 0);
-    for (int n : neighbours[best]) {
+    // Orthonormal basis of the known normals (Gram-Schmidt: at most three
+    // unit vectors in R^3, so no decomposition is needed).
+    Eigen::Vector3d basis[3];
+    int rank = 0;
+    for (int n : graph.neighbours[best]) {
       if (!done[n]) continue;
-      normals.conservativeResize(3, normals.cols() + 1);
-      normals.col(normals.cols() - 1) = vectors[n];
+      Eigen::Vector3d w = vectors[n];
+      for (int i = 0; i < rank; ++i) w -= basis[i].dot(w) * basis[i];
+      const double norm = w.norm();
+      if (norm <= kNormalRankCut) continue;
+      if (rank == 3) return false;
+      basis[rank++] = w / norm;
     }
+    if (rank >= 3) return false;
     Eigen::Vector3d v = RandomUnit(rng);
-    if (normals.cols() > 0) {
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(normals.transpose(), Eigen::ComputeFullV);
-      const auto& s = svd.singularValues();
-      int rank = 0;
-      for (int i = 0; i < s.size(); ++i) rank += s(i) > 1e-9;
-      if (rank >= 3) return false;
+    if (best_known > 0) {
       // Project onto the null space of the known normals.
-      const Eigen::Matrix3d basis = svd.matrixV();
-      Eigen::Vector3d w = Eigen::Vector3d::Zero();
-      for (int i = rank; i < 3; ++i) w += basis.col(i) * basis.col(i).dot(v);
-      if (w.norm() < 1e-6) return false;
-      v = w.normalized();
+      for (int i = 0; i < rank; ++i) v -= basis[i].dot(v) * basis[i];
+      if (v.norm() < 1e-6) return false;
+      v.normalize();
     }
     vectors[best] = v;
     done[best] = 1;
   }
   for (int node = 0; node < nodes; ++node) vectors[node] = vectors[closure.DirectionOfNode(node)];
-  for (const auto& [a, b] : perpendicular) {
+  for (const auto& [a, b] : graph.perpendicular) {
     if (std::abs(vectors[a].dot(vectors[b])) > 1e-9) return false;
   }
   return true;
@@ -100,12 +118,14 @@ bool IsGeneric(const Closure& closure, const std::vector<Eigen::Vector3d>& vecto
 }  // namespace
 
 DirectionRealisation RealiseDirections(const Closure& closure, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
+  Random rng(seed);
   DirectionRealisation result;
   result.node.assign(closure.DirectionNodeCount(), Eigen::Vector3d::Zero());
   std::vector<Eigen::Vector3d> last_valid;
+  const ClassGraph graph = GraphOf(closure);
+  std::vector<char> done;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
-    if (!TryRealise(closure, rng, result.node)) continue;
+    if (!TryRealise(closure, graph, rng, result.node, done)) continue;
     if (IsGeneric(closure, result.node)) return result;
     last_valid = result.node;
   }

@@ -16,6 +16,7 @@
 #include "engine/check.h"
 #include "engine/direction_realisation.h"
 #include "engine/error.h"
+#include "engine/random.h"
 
 namespace pocsynth::engine {
 
@@ -52,29 +53,6 @@ Eigen::Vector3d MeetingPoint(const Axis& a, const Axis& b) {
   return 0.5 * (a.point + s * a.direction + b.point + t * b.direction);
 }
 
-// Perpendicularity between direction classes as a dense table: the closure's
-// Perpendicular() scans a list, which is too slow for all pairs.
-class PerpendicularTable {
- public:
-  explicit PerpendicularTable(const Closure& closure)
-      : closure_(closure),
-        nodes_(closure.DirectionNodeCount()),
-        table_(static_cast<std::size_t>(nodes_) * nodes_, 0) {
-    for (const auto& [a, b] : closure.PerpendicularPairs()) {
-      table_[a * nodes_ + b] = table_[b * nodes_ + a] = 1;
-    }
-  }
-  bool operator()(int joint_a, int joint_b) const {
-    return table_[closure_.DirectionClass(joint_a) * nodes_ + closure_.DirectionClass(joint_b)] !=
-           0;
-  }
-
- private:
-  const Closure& closure_;
-  int nodes_;
-  std::vector<char> table_;
-};
-
 // Members of each class, keyed by the class id (a joint index).
 std::vector<std::vector<int>> PlaneMembers(const Closure& closure) {
   std::vector<std::vector<int>> members(closure.size());
@@ -104,26 +82,48 @@ struct PlaneFit {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
 };
 
+// The R factor of a growing matrix of 3-vectors, row by row (Givens
+// rotations): its singular values and right singular vectors are those of
+// the whole matrix, without storing it.
+class TriangularFactor {
+ public:
+  void AddRow(Eigen::Vector3d row) {
+    for (int i = 0; i < 3; ++i) {
+      if (row(i) == 0.0) continue;
+      const double h = std::hypot(r_(i, i), row(i));
+      const double c = r_(i, i) / h;
+      const double s = row(i) / h;
+      for (int j = i; j < 3; ++j) {
+        const double x = r_(i, j);
+        const double y = row(j);
+        r_(i, j) = c * x + s * y;
+        row(j) = -s * x + c * y;
+      }
+    }
+  }
+  const Eigen::Matrix3d& r() const { return r_; }
+
+ private:
+  Eigen::Matrix3d r_ = Eigen::Matrix3d::Zero();
+};
+
 // Members lie in one plane iff some n is normal to every member direction and
 // to every difference of points on the revolute members.
 PlaneFit FitPlane(const Closure& closure, const std::vector<Axis>& axes,
                   const std::vector<int>& members) {
-  Eigen::Matrix<double, Eigen::Dynamic, 3> rows(0, 3);
+  TriangularFactor factor;
   int reference = -1;
   for (int j : members) {
-    rows.conservativeResize(rows.rows() + 1, 3);
-    rows.row(rows.rows() - 1) = axes[j].direction.transpose();
+    factor.AddRow(axes[j].direction);
     if (closure.type(j) != JointType::kRevolute) continue;
     if (reference < 0) {
       reference = j;
       continue;
     }
-    rows.conservativeResize(rows.rows() + 1, 3);
-    rows.row(rows.rows() - 1) = (axes[j].point - axes[reference].point).transpose();
+    factor.AddRow(axes[j].point - axes[reference].point);
   }
   PlaneFit fit;
-  if (rows.rows() < 3) rows.conservativeResizeLike(Eigen::MatrixXd::Zero(3, 3));
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows, Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(factor.r(), Eigen::ComputeFullV);
   fit.residual = svd.singularValues()(2);
   fit.normal_fixed = svd.singularValues()(1) > kNormalDeterminacy;
   fit.normal = svd.matrixV().col(2);
@@ -169,14 +169,21 @@ std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>
   // Coplanar classes, and the direction each class of nodes stands for.
   std::vector<Eigen::Vector3d> class_vector(nodes, Eigen::Vector3d::Zero());
   std::vector<char> class_known(nodes, 0);
-  std::vector<std::string> class_name(nodes);
+  // What a class's vector was taken from, named only for a message: a joint
+  // (>= 0) or the normal of plane class p (-1 - p).
+  std::vector<int> class_source(nodes, 0);
+  const auto planes = PlaneMembers(closure);
+  auto class_name = [&](int c) {
+    const int source = class_source[c];
+    if (source >= 0) return closure.name(source);
+    return fmt::format("the normal of the plane of {}", NameList(closure, planes[-1 - source]));
+  };
   for (int c = 0; c < nodes; ++c) {
     if (first_joint[c] < 0) continue;
     class_vector[c] = axes[first_joint[c]].direction;
     class_known[c] = 1;
-    class_name[c] = closure.name(first_joint[c]);
+    class_source[c] = first_joint[c];
   }
-  const auto planes = PlaneMembers(closure);
   for (int p = 0; p < n; ++p) {
     if (planes[p].empty()) continue;
     const PlaneFit fit = FitPlane(closure, axes, planes[p]);
@@ -188,25 +195,25 @@ std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>
     if (class_known[c]) {
       if (fit.normal.cross(class_vector[c]).norm() > tolerance) {
         return fmt::format("the normal of the plane of {} is not parallel to {}",
-                           NameList(closure, planes[p]), class_name[c]);
+                           NameList(closure, planes[p]), class_name(c));
       }
     } else {
       class_vector[c] = fit.normal;
       class_known[c] = 1;
-      class_name[c] = fmt::format("the normal of the plane of {}", NameList(closure, planes[p]));
+      class_source[c] = -1 - p;
     }
   }
   for (const auto& [a, b] : closure.PerpendicularPairs()) {
     if (!class_known[a] || !class_known[b]) continue;
     if (std::abs(class_vector[a].dot(class_vector[b])) > tolerance) {
-      return fmt::format("{} and {} are not perpendicular", class_name[a], class_name[b]);
+      return fmt::format("{} and {} are not perpendicular", class_name(a), class_name(b));
     }
   }
   for (const auto& [a, b] : closure.NotParallelPairs()) {
     if (!class_known[a] || !class_known[b]) continue;
     if (class_vector[a].cross(class_vector[b]).norm() <= tolerance) {
       return fmt::format("{} and {} are parallel, the arrangement requires them not to be",
-                         class_name[a], class_name[b]);
+                         class_name(a), class_name(b));
     }
   }
   // Lines: coaxial classes, common points.
@@ -247,7 +254,6 @@ std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>
 std::string FindUnimpliedRelation(const Closure& closure, const Realisation& realisation) {
   const int n = closure.size();
   const auto& axes = realisation.axes;
-  const PerpendicularTable perpendicular(closure);
   auto name = [&closure](int j) { return closure.name(j); };
   struct Meeting {
     int a;
@@ -263,7 +269,7 @@ std::string FindUnimpliedRelation(const Closure& closure, const Realisation& rea
       if (!parallel && u.cross(v).norm() < kGenericAngleTolerance) {
         return fmt::format("{} and {} are parallel", name(a), name(b));
       }
-      if (!parallel && !perpendicular(a, b) && std::abs(u.dot(v)) < kGenericAngleTolerance) {
+      if (!parallel && !closure.Perpendicular(a, b) && std::abs(u.dot(v)) < kGenericAngleTolerance) {
         return fmt::format("{} and {} are perpendicular", name(a), name(b));
       }
       if (closure.type(a) != JointType::kRevolute || closure.type(b) != JointType::kRevolute) {
@@ -334,7 +340,7 @@ namespace {
 // coplanar class with a revolute member; each revolute member of a coplanar
 // class gives the linear equation normal . point - offset = 0.
 std::vector<Axis> RealisePoints(const Closure& closure, const DirectionRealisation& directions,
-                                std::mt19937_64& rng) {
+                                Random& rng) {
   const int n = closure.size();
   std::vector<int> point_variable(n, -1);  // by PointClass / LineClass id
   std::vector<int> line_variable(n, -1);
@@ -362,9 +368,8 @@ std::vector<Axis> RealisePoints(const Closure& closure, const DirectionRealisati
     equations.insert({position[j], plane});
   }
   const int unknowns = 3 * points + offsets;
-  std::uniform_real_distribution<double> uniform(-0.5, 0.5);
   Eigen::VectorXd x(unknowns);
-  for (int i = 0; i < unknowns; ++i) x(i) = uniform(rng);
+  for (int i = 0; i < unknowns; ++i) x(i) = rng.Uniform(-0.5, 0.5);
   if (!equations.empty()) {
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<int>(equations.size()), unknowns);
     int row = 0;
@@ -397,7 +402,7 @@ Realisation RealiseGeometry(const Mechanism& mechanism, std::uint64_t seed) {
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const std::uint64_t sample_seed = DeriveSeed(seed, attempt);
     DirectionRealisation directions = RealiseDirections(closure, sample_seed);
-    std::mt19937_64 rng(DeriveSeed(sample_seed, 0x9017));
+    Random rng(DeriveSeed(sample_seed, 0x9017));
     Realisation realisation;
     realisation.seed = seed;
     realisation.axes = RealisePoints(closure, directions, rng);

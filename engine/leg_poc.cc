@@ -157,7 +157,9 @@ LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vecto
   // the translation left when its rotation is written through the earlier
   // ones; every prismatic joint adds its translation.
   std::vector<int> independent;  // joints that add a rotation
-  Eigen::Matrix3Xd rotation_directions(3, 0);
+  // At most three independent rotation directions: fixed capacity.
+  using Directions = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3>;
+  Directions rotation_directions(3, 0);
   std::vector<Eigen::Vector3d> translations;
   for (int k = 0; k < f; ++k) {
     const Axis& axis = axes[offset + k];
@@ -165,15 +167,17 @@ LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vecto
       translations.push_back(axis.direction);
       continue;
     }
-    Eigen::Matrix3Xd with(3, rotation_directions.cols() + 1);
-    with << rotation_directions, axis.direction;
-    if (Subspace3::Span(with).dim() > rotation_directions.cols()) {
-      rotation_directions = with;
-      independent.push_back(k);
-      continue;
+    if (rotation_directions.cols() < 3) {
+      Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3> with(3, rotation_directions.cols() + 1);
+      with << rotation_directions, axis.direction;
+      if (Subspace3::SpanOfColumns(with).dim() > rotation_directions.cols()) {
+        rotation_directions = with;
+        independent.push_back(k);
+        continue;
+      }
     }
-    const Eigen::VectorXd a =
-        rotation_directions.colPivHouseholderQr().solve(axis.direction);
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> a =
+        Eigen::ColPivHouseholderQR<Directions>(rotation_directions).solve(axis.direction);
     Eigen::Vector3d moment = axis.point.cross(axis.direction);
     for (std::size_t i = 0; i < independent.size(); ++i) {
       const Axis& earlier = axes[offset + independent[i]];
@@ -181,7 +185,7 @@ LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vecto
     }
     translations.push_back(moment);
   }
-  poc.rotations = Subspace3::Span(rotation_directions);
+  poc.rotations = Subspace3::SpanOfColumns(rotation_directions);
   poc.translations = Subspace3::Span(translations);
   Matrix6X elements(6, poc.translations.dim() + static_cast<int>(independent.size()));
   int column = 0;

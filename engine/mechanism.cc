@@ -3,11 +3,32 @@
 
 #include <fmt/format.h>
 
+#include "engine/check.h"
 #include "engine/error.h"
 
 namespace pocsynth::engine {
 
-Closure Mechanism::MakeClosure(const MechanismSpec& spec, std::vector<int>* offsets) {
+namespace {
+
+// The first joint with every other: enough for an equivalence relation.
+std::vector<std::pair<int, int>> Star(const std::vector<int>& joints) {
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t i = 1; i < joints.size(); ++i) pairs.push_back({joints[0], joints[i]});
+  return pairs;
+}
+
+std::vector<std::pair<int, int>> AllPairs(const std::vector<int>& joints) {
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    for (std::size_t j = i + 1; j < joints.size(); ++j) pairs.push_back({joints[i], joints[j]});
+  }
+  return pairs;
+}
+
+}  // namespace
+
+std::pair<std::vector<JointType>, std::vector<std::string>> Mechanism::Layout(
+    const MechanismSpec& spec, std::vector<int>* offsets, bool with_names) {
   std::vector<JointType> types;
   std::vector<std::string> names;
   if (spec.legs.empty()) throw InvalidMechanism("mechanism: no legs");
@@ -26,10 +47,23 @@ Closure Mechanism::MakeClosure(const MechanismSpec& spec, std::vector<int>* offs
     offsets->push_back(static_cast<int>(types.size()));
     for (std::size_t j = 0; j < spec.legs[l].joints.size(); ++j) {
       types.push_back(spec.legs[l].joints[j]);
-      names.push_back(JointRef{static_cast<int>(l), static_cast<int>(j)}.ToString());
+      if (with_names) names.push_back(JointRef{static_cast<int>(l), static_cast<int>(j)}.ToString());
     }
   }
+  return {std::move(types), std::move(names)};
+}
+
+Closure Mechanism::MakeClosure(const MechanismSpec& spec, std::vector<int>* offsets) {
+  auto [types, names] = Layout(spec, offsets, /*with_names=*/true);
   return Closure(std::move(types), std::move(names));
+}
+
+Closure LegClauseClosure(const LegSpec& leg) {
+  std::vector<std::string> names;
+  for (std::size_t j = 0; j < leg.joints.size(); ++j) names.push_back(fmt::format("joint {}", j + 1));
+  Closure closure(leg.joints, std::move(names));
+  for (const auto& clause : leg.clauses) closure.Add(clause.a, clause.b, clause.relation, clause.where);
+  return closure;
 }
 
 Mechanism::Mechanism(MechanismSpec spec)
@@ -39,6 +73,17 @@ Mechanism::Mechanism(MechanismSpec spec)
       closure_.Add(Global(l, clause.a), Global(l, clause.b), clause.relation, clause.where);
     }
   }
+  ApplyArrangement(spec_.base, /*last_joint=*/false);
+  ApplyArrangement(spec_.platform, /*last_joint=*/true);
+  closure_.Finalize();
+}
+
+Mechanism::Mechanism(MechanismSpec spec, const std::vector<const Closure*>& leg_closures)
+    : spec_(std::move(spec)),
+      closure_((Layout(spec_, &offsets_, /*with_names=*/false),
+                Closure::DisjointUnion(leg_closures))) {
+  POCSYNTH_CHECK(static_cast<int>(leg_closures.size()) == leg_count());
+  for (int l = 0; l < leg_count(); ++l) POCSYNTH_CHECK(leg_closures[l]->size() == joint_count(l));
   ApplyArrangement(spec_.base, /*last_joint=*/false);
   ApplyArrangement(spec_.platform, /*last_joint=*/true);
   closure_.Finalize();
@@ -61,33 +106,22 @@ void Mechanism::ApplyArrangement(const Arrangement& arrangement, bool last_joint
     case ArrangementPreset::kGeneral:
       return;
     case ArrangementPreset::kParallel:
-      for (int i = 1; i < k; ++i) closure_.Add(joints[0], joints[i], Relation::kParallel, where);
+      closure_.AddArrangement(Star(joints), Relation::kParallel, {}, where);
       return;
     case ArrangementPreset::kConcurrent:
-      for (int i = 1; i < k; ++i) {
-        closure_.Add(joints[0], joints[i], Relation::kCommonPoint, where + " (concurrent)");
-      }
+      closure_.AddArrangement(Star(joints), Relation::kCommonPoint, {}, where + " (concurrent)");
       return;
     case ArrangementPreset::kCoplanar:
-      for (int i = 1; i < k; ++i) {
-        closure_.Add(joints[0], joints[i], Relation::kCoplanar, where + " (coplanar)");
-      }
-      for (int i = 0; i < k; ++i) {
-        for (int j = i + 1; j < k; ++j) {
-          closure_.RequireNotParallel(joints[i], joints[j], where + " (coplanar)");
-        }
-      }
+      closure_.AddArrangement(Star(joints), Relation::kCoplanar, AllPairs(joints),
+                              where + " (coplanar)");
       return;
     case ArrangementPreset::kOrthogonal:
       if (k > 3) {
         throw InvalidMechanism(fmt::format(
             "{}: preset 'orthogonal' needs at most 3 legs, the mechanism has {}", where, k));
       }
-      for (int i = 0; i < k; ++i) {
-        for (int j = i + 1; j < k; ++j) {
-          closure_.Add(joints[i], joints[j], Relation::kPerpendicular, where + " (orthogonal)");
-        }
-      }
+      closure_.AddArrangement(AllPairs(joints), Relation::kPerpendicular, {},
+                              where + " (orthogonal)");
       return;
     case ArrangementPreset::kMatrix: {
       const auto& m = arrangement.matrix;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/closure.h"
@@ -10,11 +11,19 @@
 
 namespace pocsynth::engine {
 
+/// The closure of one leg's own clauses, in joint order (not finalized).
+/// Throws InvalidMechanism when they contradict each other.
+Closure LegClauseClosure(const LegSpec& leg);
+
 class Mechanism {
  public:
   /// Closes the spec. Throws InvalidMechanism on contradictions, a bad
   /// arrangement matrix, or a size mismatch with the number of legs.
   explicit Mechanism(MechanismSpec spec);
+  /// The same mechanism from each leg's own clause closure (LegClauseClosure
+  /// of spec.legs[l], computed once per leg by an enumeration): the legs are
+  /// not closed again, only the arrangements are added.
+  Mechanism(MechanismSpec spec, const std::vector<const Closure*>& leg_closures);
 
   const MechanismSpec& spec() const { return spec_; }
   const Closure& closure() const { return closure_; }
@@ -26,6 +35,9 @@ class Mechanism {
   JointRef RefOf(int global) const;
 
  private:
+  // Checks the sizes, fills `offsets`, returns the joint types and names.
+  static std::pair<std::vector<JointType>, std::vector<std::string>> Layout(
+      const MechanismSpec& spec, std::vector<int>* offsets, bool with_names);
   static Closure MakeClosure(const MechanismSpec& spec, std::vector<int>* offsets);
   void ApplyArrangement(const Arrangement& arrangement, bool last_joint);
 

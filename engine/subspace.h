@@ -13,17 +13,27 @@ namespace pocsynth::engine {
 /// (kGenericAngleTolerance), so genuine ranks sit many orders above it.
 inline constexpr double kSubspaceTolerance = 1e-8;
 
+/// At most three basis vectors: fixed-capacity storage, no heap allocation.
+using Basis3 = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3>;
+
 class Subspace3 {
  public:
   Subspace3() : basis_(3, 0) {}
   /// Span of the columns of `vectors`.
   static Subspace3 Span(const Eigen::Matrix3Xd& vectors);
   static Subspace3 Span(const std::vector<Eigen::Vector3d>& vectors);
+  /// Span of the columns of a 3-row expression of at most 12 columns,
+  /// without a heap copy.
+  template <typename Derived>
+  static Subspace3 SpanOfColumns(const Eigen::MatrixBase<Derived>& vectors) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> columns = vectors;
+    return SpanOf(columns);
+  }
   static Subspace3 Full();
 
   int dim() const { return static_cast<int>(basis_.cols()); }
   /// Orthonormal basis, 3 x dim.
-  const Eigen::Matrix3Xd& basis() const { return basis_; }
+  const Basis3& basis() const { return basis_; }
   bool Contains(const Eigen::Vector3d& v) const;
   /// Unit normal of a plane (dim 2 only).
   Eigen::Vector3d Normal() const;
@@ -34,7 +44,10 @@ class Subspace3 {
   static Subspace3 Intersect(const Subspace3& a, const Subspace3& b);
 
  private:
-  Eigen::Matrix3Xd basis_;
+  template <typename Columns>
+  static Subspace3 SpanOf(Columns& columns);
+
+  Basis3 basis_;
 };
 
 }  // namespace pocsynth::engine

@@ -10,6 +10,8 @@
 namespace pocsynth::engine {
 
 using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+/// At most six basis vectors: fixed-capacity storage, no heap allocation.
+using TwistBasis = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 
 /// Relative singular-value cut for twist spaces built from a generic
 /// realisation at unit scale: genuine singular values stay above ~1e-4
@@ -22,7 +24,7 @@ class TwistSpace {
   static TwistSpace Span(const Matrix6X& twists);
 
   int dim() const { return static_cast<int>(basis_.cols()); }
-  const Matrix6X& basis() const { return basis_; }
+  const TwistBasis& basis() const { return basis_; }
   /// Directions of the rotation axes: the span of the angular parts.
   Subspace3 Rotations() const;
   /// The pure translations it contains.
@@ -35,7 +37,7 @@ class TwistSpace {
   static TwistSpace Intersect(const TwistSpace& a, const TwistSpace& b);
 
  private:
-  Matrix6X basis_;  // orthonormal columns
+  TwistBasis basis_;  // orthonormal columns
 };
 
 }  // namespace pocsynth::engine

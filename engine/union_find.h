@@ -25,6 +25,10 @@ class UnionFind {
     return true;
   }
   bool Same(int a, int b) const { return Find(a) == Find(b); }
+  /// Raw forest access, for copying a forest under an order-preserving
+  /// renumbering (Closure::DisjointUnion): roots stay the smallest members.
+  int Parent(int x) const { return parent_[x]; }
+  void SetParent(int x, int parent) { parent_[x] = parent; }
   int size() const { return static_cast<int>(parent_.size()); }
 
  private:

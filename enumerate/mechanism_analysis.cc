@@ -28,6 +28,13 @@ std::uint64_t ClosureSignature(const engine::Mechanism& mechanism) {
   return hash;
 }
 
+engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table) {
+  if (table.closures.size() != table.specs.size()) return engine::Mechanism(SpecOf(item, table));
+  std::vector<const engine::Closure*> legs;
+  for (int l = 0; l < item.leg_count; ++l) legs.push_back(&table.closures[item.legs[l]]);
+  return engine::Mechanism(SpecOf(item, table), legs);
+}
+
 }  // namespace
 
 engine::MechanismSpec SpecOf(const WorkItem& item, const LegTable& table) {
@@ -44,7 +51,7 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
   out.item = item;
   if (item.leg_count == 0) return out;
   try {
-    const engine::Mechanism mechanism(SpecOf(item, table));
+    const engine::Mechanism mechanism = MechanismOf(item, table);
     out.closure_signature = ClosureSignature(mechanism);
     const engine::PocResult poc = engine::AnalyzePoc(mechanism);
     out.outcome = Outcome::kAnalysed;

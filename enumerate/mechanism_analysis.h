@@ -20,6 +20,9 @@ namespace pocsynth::enumerate {
 struct LegTable {
   std::vector<engine::LegSpec> specs;
   std::vector<LegSummary> summaries;
+  /// engine::LegClauseClosure of each spec, so that a mechanism closes only
+  /// its arrangements; may be empty (every leg is then closed per item).
+  std::vector<engine::Closure> closures;
 };
 
 struct AnalysisOptions {

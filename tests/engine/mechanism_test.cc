@@ -1,0 +1,160 @@
+// The mechanism closure: the enumerator's fast construction (legs closed
+// once, arrangements stated in one fixpoint) gives exactly the closure of
+// stating every relation one by one.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/error.h"
+#include "engine/mechanism.h"
+#include "enumerate/leg_generator.h"
+
+namespace pocsynth::engine {
+namespace {
+
+constexpr ArrangementPreset kPresets[] = {
+    ArrangementPreset::kGeneral, ArrangementPreset::kParallel, ArrangementPreset::kCoplanar,
+    ArrangementPreset::kConcurrent, ArrangementPreset::kOrthogonal};
+
+// Every pair's display code and class layout: two closures with the same
+// signature are the same closure.
+std::vector<int> Signature(const Closure& closure) {
+  std::vector<int> out;
+  for (int a = 0; a < closure.size(); ++a) {
+    out.push_back(closure.DirectionClass(a));
+    out.push_back(closure.LineClass(a));
+    out.push_back(closure.PointClass(a));
+    out.push_back(closure.PlaneClass(a));
+    for (int b = a + 1; b < closure.size(); ++b) {
+      out.push_back(static_cast<int>(closure.DisplayCode(a, b)));
+    }
+  }
+  for (const auto& [a, b] : closure.PerpendicularPairs()) {
+    out.push_back(a);
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::optional<std::vector<int>> SignatureOf(const MechanismSpec& spec,
+                                            const std::vector<const Closure*>* legs) {
+  try {
+    return Signature(legs ? Mechanism(spec, *legs).closure() : Mechanism(spec).closure());
+  } catch (const InvalidMechanism&) {
+    return std::nullopt;
+  }
+}
+
+// The preset written as a k x k matrix of one relation on every pair: the
+// matrix path states each cell with its own Closure::Add.
+Arrangement AsMatrix(ArrangementPreset preset, int k, const std::string& where) {
+  Relation relation = Relation::kArbitrary;
+  if (preset == ArrangementPreset::kParallel) relation = Relation::kParallel;
+  if (preset == ArrangementPreset::kConcurrent) relation = Relation::kCommonPoint;
+  if (preset == ArrangementPreset::kOrthogonal) relation = Relation::kPerpendicular;
+  Arrangement out{ArrangementPreset::kMatrix, {}, where};
+  out.matrix.assign(k, std::vector<int>(k, static_cast<int>(relation)));
+  for (int i = 0; i < k; ++i) out.matrix[i][i] = 0;
+  return out;
+}
+
+class MechanismConstruction : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    legs_ = new std::vector<enumerate::GeneratedLeg>(enumerate::GenerateLegs(4));
+  }
+  static void TearDownTestSuite() { delete legs_; }
+  // A deterministic sample of the generated legs (every 7th: all joint
+  // counts and relation kinds occur).
+  static std::vector<const enumerate::GeneratedLeg*> Sample() {
+    std::vector<const enumerate::GeneratedLeg*> out;
+    for (std::size_t i = 0; i < legs_->size(); i += 7) out.push_back(&(*legs_)[i]);
+    return out;
+  }
+  static std::vector<enumerate::GeneratedLeg>* legs_;
+};
+
+std::vector<enumerate::GeneratedLeg>* MechanismConstruction::legs_ = nullptr;
+
+TEST_F(MechanismConstruction, LegClosuresGiveTheSameClosureAsStatingEveryClause) {
+  int compared = 0, invalid = 0;
+  for (const auto* leg : Sample()) {
+    const Closure leg_closure = LegClauseClosure(leg->spec);
+    for (int k : {2, 3}) {
+      for (ArrangementPreset base : kPresets) {
+        for (ArrangementPreset platform : kPresets) {
+          MechanismSpec spec;
+          spec.legs.assign(k, leg->spec);
+          spec.base.preset = base;
+          spec.platform.preset = platform;
+          const std::vector<const Closure*> parts(k, &leg_closure);
+          const auto slow = SignatureOf(spec, nullptr);
+          const auto fast = SignatureOf(spec, &parts);
+          ASSERT_EQ(slow.has_value(), fast.has_value()) << leg->chain << " k=" << k;
+          if (!slow) {
+            ++invalid;
+            continue;
+          }
+          EXPECT_EQ(*slow, *fast) << leg->chain << " k=" << k;
+          ++compared;
+        }
+      }
+    }
+  }
+  // Both outcomes must occur, or the comparison proves little.
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(invalid, 100);
+}
+
+TEST_F(MechanismConstruction, PresetsStatedAtOnceEqualTheirMatrixStatedCellByCell) {
+  int compared = 0;
+  for (const auto* leg : Sample()) {
+    for (int k : {2, 3}) {
+      for (ArrangementPreset base : kPresets) {
+        for (ArrangementPreset platform : kPresets) {
+          // The coplanar preset also requires non-parallel axes, which no
+          // matrix code says: it has no matrix equivalent.
+          if (base == ArrangementPreset::kCoplanar || platform == ArrangementPreset::kCoplanar) {
+            continue;
+          }
+          MechanismSpec preset;
+          preset.legs.assign(k, leg->spec);
+          preset.base.preset = base;
+          preset.platform.preset = platform;
+          MechanismSpec matrix = preset;
+          if (base != ArrangementPreset::kGeneral) matrix.base = AsMatrix(base, k, "base");
+          if (platform != ArrangementPreset::kGeneral) {
+            matrix.platform = AsMatrix(platform, k, "platform");
+          }
+          const auto a = SignatureOf(preset, nullptr);
+          const auto b = SignatureOf(matrix, nullptr);
+          ASSERT_EQ(a.has_value(), b.has_value()) << leg->chain << " k=" << k;
+          if (a) {
+            EXPECT_EQ(*a, *b) << leg->chain << " k=" << k;
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
+TEST(Mechanism, ArrangementContradictionNamesTheArrangement) {
+  MechanismSpec spec;
+  const LegSpec leg{{JointType::kRevolute, JointType::kPrismatic}, {}};
+  spec.legs.assign(3, leg);
+  spec.platform.preset = ArrangementPreset::kConcurrent;  // last joints are P
+  try {
+    Mechanism mechanism(spec);
+    FAIL() << "a common point with a prismatic joint was accepted";
+  } catch (const InvalidMechanism& error) {
+    EXPECT_NE(std::string(error.what()).find("platform (concurrent)"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace pocsynth::engine
