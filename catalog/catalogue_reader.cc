@@ -12,6 +12,7 @@
 #include "catalog/notation.h"
 #include "catalog/row_codec.h"
 #include "catalog/schema.h"
+#include "catalog/sqlite_error.h"
 #include "catalog/statement.h"
 #include "engine/error.h"
 
@@ -157,12 +158,14 @@ void CatalogueReader::Impl::Decode(const Statement& row, CatalogueEntry& entry) 
 
 CatalogueReader::CatalogueReader(const std::string& path) {
   auto database = std::make_unique<Database>(path, Database::Mode::kReadOnly);
+  database->Execute("PRAGMA busy_timeout = 10000");
+  // The schema check comes first: it names a file that is no catalogue, where
+  // the memory-map pragma would only fail with SQLite's bare message.
+  impl_ = std::make_unique<Impl>(*database);
   // Index-ordered queries read table pages in random order: mapped pages
   // cost no read() call each, and a larger cache keeps the upper levels.
-  database->Execute(
-      fmt::format("PRAGMA busy_timeout = 10000; PRAGMA mmap_size = {}; PRAGMA cache_size = -{}",
-                  kMmapBytes, kCacheKibibytes));
-  impl_ = std::make_unique<Impl>(*database);
+  database->Execute(fmt::format("PRAGMA mmap_size = {}; PRAGMA cache_size = -{}", kMmapBytes,
+                                kCacheKibibytes));
   impl_->owned = std::move(database);
 }
 
@@ -186,9 +189,14 @@ void CatalogueReader::ForEach(const Filter& filter,
   for (const std::int64_t value : query.values) select.Bind(index++, value);
   if (filter.limit) select.Bind(index++, *filter.limit);
   CatalogueEntry entry;
-  while (select.Step()) {
-    impl_->Decode(select, entry);
-    visit(entry);
+  try {
+    while (select.Step()) {
+      impl_->Decode(select, entry);
+      visit(entry);
+    }
+  } catch (const SqliteError& e) {
+    // A damaged page is found only when a scan reaches it.
+    ThrowUnreadable(e, impl_->db.path());
   }
 }
 

@@ -5,6 +5,9 @@
 #include <sqlite3.h>
 #include <fmt/format.h>
 
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -52,13 +55,33 @@ std::string MultiRowInsert(int rows) {
   return sql;
 }
 
+/// Environment variable that caps the catalogue at this many pages, for the
+/// tests only (tests/cli/catalogue_faults_test.cc): SQLite then fails the
+/// write that would grow the file past it with SQLITE_FULL, exactly as on a
+/// full disk. An environment variable because PRAGMA max_page_count lasts only
+/// as long as the connection, so a test cannot set it in the file.
+constexpr const char* kTestMaxPageCountVariable = "POCSYNTH_TEST_MAX_PAGE_COUNT";
+
+void LimitPagesForTests(Database& db) {
+  const char* text = std::getenv(kTestMaxPageCountVariable);
+  if (text == nullptr) return;
+  std::int64_t pages = 0;
+  const char* end = text + std::strlen(text);
+  const auto [rest, error] = std::from_chars(text, end, pages);
+  if (error != std::errc() || rest != end || pages < 1) {
+    throw Error(fmt::format("{}='{}': expected a positive page count", kTestMaxPageCountVariable,
+                            text));
+  }
+  db.Execute(fmt::format("PRAGMA max_page_count = {}", pages));
+}
+
 void Configure(Database& db) {
-  sqlite3_busy_timeout(db.handle(), kBusyTimeoutMilliseconds);
   db.Execute("PRAGMA journal_mode = WAL");
   db.Execute(fmt::format(
       "PRAGMA synchronous = NORMAL; PRAGMA cache_size = -{}; PRAGMA wal_autocheckpoint = {};"
       " PRAGMA journal_size_limit = {}; PRAGMA foreign_keys = OFF",
       kCacheKibibytes, kWalAutocheckpointPages, std::int64_t{kWalAutocheckpointPages} * 4096));
+  LimitPagesForTests(db);
 }
 
 void CheckLeg(const LegRow& leg) {
@@ -143,6 +166,15 @@ struct CatalogueWriter::Impl {
 
 CatalogueWriter::Impl::Impl(const std::string& path, const WriterOptions& options)
     : db(path, Database::Mode::kReadWriteCreate) {
+  sqlite3_busy_timeout(db.handle(), kBusyTimeoutMilliseconds);
+  // Look before writing anything: the switch to WAL alone rewrites the header
+  // of a foreign file, and a resumed run must not append to a damaged one.
+  // An empty file is an empty database (what a run killed right after
+  // creating its file leaves): it gets the schema.
+  if (!IsEmptyDatabase(db)) {
+    CheckSchema(db);
+    if (options.resume) CheckIntact(db);
+  }
   Configure(db);
   StartRun(options);
   LoadLegs();

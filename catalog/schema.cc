@@ -1,45 +1,94 @@
 // Creation and version check of the catalogue schema.
 #include "catalog/schema.h"
 
+#include <sqlite3.h>
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "catalog/database.h"
 #include "catalog/schema_sql.h"
+#include "catalog/sqlite_error.h"
 #include "catalog/statement.h"
 #include "engine/error.h"
 
 namespace pocsynth::catalog {
+namespace {
+
+// SQLite opens any file lazily and reports one that is no database, or a
+// damaged one, on the first statement that reads it, with that statement's
+// text; the user needs the file named and what is wrong with it.
+template <typename Read>
+auto Readable(Database& db, Read&& read) {
+  try {
+    return read();
+  } catch (const SqliteError& e) {
+    ThrowUnreadable(e, db.path());
+  }
+}
+
+}  // namespace
 
 std::string_view SchemaSql() { return generated::kSchemaSql; }
 
 void ApplySchema(Database& db) { db.Execute(std::string(SchemaSql())); }
 
+void ThrowUnreadable(const SqliteError& error, const std::string& path) {
+  if (error.primary_code() == SQLITE_NOTADB) {
+    throw Error(fmt::format("{} is not a pocsynth catalogue (not an SQLite database)", path));
+  }
+  if (error.primary_code() == SQLITE_CORRUPT) {
+    throw Error(fmt::format("{} is damaged (truncated or corrupt): {}", path,
+                            error.sqlite_message()));
+  }
+  throw error;
+}
+
 bool IsEmptyDatabase(Database& db) {
-  Statement count(db, "SELECT count(*) FROM sqlite_schema");
-  count.Step();
-  return count.ColumnInt64(0) == 0;
+  return Readable(db, [&] {
+    Statement count(db, "SELECT count(*) FROM sqlite_schema");
+    count.Step();
+    return count.ColumnInt64(0) == 0;
+  });
 }
 
 std::optional<int> ReadSchemaVersion(Database& db) {
-  Statement has_meta(db,
-                     "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = 'meta'");
-  has_meta.Step();
-  if (has_meta.ColumnInt64(0) == 0) return std::nullopt;
-  Statement version(db, "SELECT value FROM meta WHERE key = 'schema_version'");
-  if (!version.Step()) return std::nullopt;
-  return version.ColumnInt(0);
+  return Readable(db, [&]() -> std::optional<int> {
+    Statement has_meta(
+        db, "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = 'meta'");
+    has_meta.Step();
+    if (has_meta.ColumnInt64(0) == 0) return std::nullopt;
+    Statement version(db, "SELECT value FROM meta WHERE key = 'schema_version'");
+    if (!version.Step()) return std::nullopt;
+    return version.ColumnInt(0);
+  });
 }
 
 void CheckSchema(Database& db) {
   const std::optional<int> version = ReadSchemaVersion(db);
   if (!version) {
-    throw Error(fmt::format("{} is not a pocsynth catalogue (no schema_version in a meta table)",
-                            db.path()));
+    throw Error(fmt::format("{} is not a pocsynth catalogue ({})", db.path(),
+                            IsEmptyDatabase(db) ? "an empty database"
+                                                : "no schema_version in a meta table"));
   }
   if (*version != kSchemaVersion) {
     throw Error(fmt::format("{} has catalogue schema version {}; this program reads version {}",
                             db.path(), *version, kSchemaVersion));
   }
+}
+
+void CheckIntact(Database& db) {
+  Readable(db, [&] {
+    // One row "ok", or up to this many rows naming the problems.
+    Statement check(db, "PRAGMA quick_check(1)");
+    check.Step();
+    std::string verdict = check.ColumnText(0);
+    if (verdict != "ok") {
+      // SQLite puts "*** in database main ***" on a line of its own.
+      std::replace(verdict.begin(), verdict.end(), '\n', ' ');
+      throw Error(fmt::format("{} is damaged (truncated or corrupt): {}", db.path(), verdict));
+    }
+  });
 }
 
 bool HasQueryIndex(Database& db) {

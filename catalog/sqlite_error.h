@@ -21,6 +21,8 @@ class SqliteError : public Error {
   /// Primary result code: code() & 0xff.
   int primary_code() const { return code_ & 0xff; }
   const std::string& sqlite_message() const { return sqlite_message_; }
+  /// SQLITE_FULL: the disk (or the file's page limit) is full.
+  bool disk_full() const;
 
  private:
   int code_;

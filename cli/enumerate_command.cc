@@ -18,9 +18,11 @@
 
 #include "catalog/catalogue_reader.h"
 #include "catalog/catalogue_writer.h"
+#include "catalog/sqlite_error.h"
 #include "cli/catalogue_sink.h"
 #include "cli/leg_table.h"
 #include "cli/program_version.h"
+#include "engine/chain_notation.h"
 #include "engine/error.h"
 #include "engine/leg_closure.h"
 #include "engine/topology.h"
@@ -114,13 +116,19 @@ std::pair<int, int> ParseMotionLabel(const std::string& text) {
   return {t, r};
 }
 
-int RunEnumerate(const EnumerateOptions& options) {
+namespace {
+
+int Enumerate(const EnumerateOptions& options) {
   const auto [min_legs, max_legs] = ParseLegRange(options.legs);
   if (options.max_joints < 1 || options.max_joints > 6) {
     throw Error(fmt::format("enumerate: --max-joints {} must be within 1..6", options.max_joints));
   }
   if (options.verify != "mobile" && options.verify != "all" && options.verify != "none") {
     throw Error(fmt::format("enumerate: --verify '{}': expected mobile, all or none", options.verify));
+  }
+  if (options.threads < 0) {
+    throw Error(fmt::format("enumerate: --threads {} must be 1 or more (0: every core)",
+                            options.threads));
   }
   std::optional<std::pair<int, int>> target;
   if (!options.target.empty()) target = ParseMotionLabel(options.target);
@@ -129,6 +137,11 @@ int RunEnumerate(const EnumerateOptions& options) {
   const int threads = options.threads > 0
                           ? options.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  // Bad input is reported before the catalogue file is created or touched.
+  for (std::size_t i = 0; i < options.with_legs.size(); ++i) {
+    engine::ParseChain(options.with_legs[i], fmt::format("--with-leg {}", i + 1));
+  }
 
   // The parameters that define the catalogue's content (not the threads).
   nlohmann::json parameters = {{"legs", {min_legs, max_legs}},
@@ -218,6 +231,23 @@ int RunEnumerate(const EnumerateOptions& options) {
     std::printf("  %-6s %lld\n", count.label.c_str(), static_cast<long long>(count.count));
   }
   return 0;
+}
+
+}  // namespace
+
+int RunEnumerate(const EnumerateOptions& options) {
+  try {
+    return Enumerate(options);
+  } catch (const catalog::SqliteError& e) {
+    if (!e.disk_full()) throw;
+    // SQLite's message names the failing statement (an INSERT of 64 rows);
+    // the user needs what happened, that nothing committed is lost (the
+    // writer rolled back the open batch), and how to go on.
+    throw Error(fmt::format(
+        "{}: disk full ({}, SQLITE_FULL); the catalogue keeps every committed batch: free "
+        "space, then continue with `pocsynth enumerate --resume` and the same parameters",
+        options.db, e.sqlite_message()));
+  }
 }
 
 }  // namespace pocsynth::cli

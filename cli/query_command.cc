@@ -64,6 +64,10 @@ int RunQuery(const QueryOptions& options) {
     filter.t = t;
     filter.r = r;
   }
+  // SQLite reads a negative LIMIT as none: "--limit -5" would list everything.
+  if (options.limit && *options.limit < 0) {
+    throw Error(fmt::format("query: --limit {} must be 0 or more", *options.limit));
+  }
   filter.dof = options.dof;
   filter.legs = options.legs;
   if (options.limit) filter.limit = *options.limit;

@@ -7,6 +7,7 @@ add_library(pocsynth_engine
   leg_closure.cc
   mechanism.cc
   mechanism_json.cc
+  json_limits.cc
   direction_realisation.cc
   subspace.cc
   leg_poc.cc

@@ -51,11 +51,16 @@ class Scanner {
   /// 1-based character offset of the current position (UTF-8 aware).
   int CharOffset() const { return CharOffsetAt(pos_); }
   int CharOffsetAt(std::size_t byte) const {
-    int chars = 0;
-    for (std::size_t i = 0; i < byte && i < text_.size(); ++i) {
-      if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++chars;
+    // Counted on from the last call: positions only move forward, so a long
+    // chain with many clauses costs linear time, not quadratic.
+    if (byte < counted_bytes_) {
+      counted_bytes_ = 0;
+      counted_chars_ = 0;
     }
-    return chars + 1;
+    for (; counted_bytes_ < byte && counted_bytes_ < text_.size(); ++counted_bytes_) {
+      if ((static_cast<unsigned char>(text_[counted_bytes_]) & 0xC0) != 0x80) ++counted_chars_;
+    }
+    return counted_chars_ + 1;
   }
   std::string Where() const { return fmt::format("{}, char {}", label_, CharOffset()); }
 
@@ -108,6 +113,8 @@ class Scanner {
   std::string_view text_;
   const std::string& label_;
   std::size_t pos_ = 0;
+  mutable std::size_t counted_bytes_ = 0;
+  mutable int counted_chars_ = 0;
 };
 
 // Appends the joints of one letter; returns false if it is not a joint letter.
@@ -162,6 +169,12 @@ LegSpec ParseChain(std::string_view chain, const std::string& leg_label) {
           scan.Fail("expected a joint letter (R, P, C, U, S) before this operator");
         }
         scan.Fail(fmt::format("unknown joint letter {}", scan.CurrentChar()));
+      }
+      // Stop at the letter that passes the limit: the rest of a huge chain
+      // is never read.
+      if (static_cast<int>(leg.joints.size()) > kMaxLegJoints) {
+        scan.Fail(fmt::format("{} joints so far (C, U, S expanded); a leg has at most {}",
+                              leg.joints.size(), kMaxLegJoints));
       }
       if (first_new > 0) {
         leg.clauses.push_back({first_new - 1, first_new, pending, where});

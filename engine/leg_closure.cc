@@ -25,6 +25,10 @@ LegSpec LegFromMatrix(const TopologyMatrix& matrix, const std::string& leg_label
   leg.label = leg_label;
   const std::size_t f = matrix.size();
   if (f == 0) throw InvalidMechanism(fmt::format("{}: empty matrix", leg_label));
+  if (f > kMaxLegJoints) {
+    throw InvalidMechanism(fmt::format("{}: matrix has {} rows; a leg has at most {} joints",
+                                       leg_label, f, kMaxLegJoints));
+  }
   for (std::size_t i = 0; i < f; ++i) {
     if (matrix[i].size() != f) {
       throw InvalidMechanism(fmt::format("{}, matrix row {}: has {} entries, expected {}",

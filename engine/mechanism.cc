@@ -11,17 +11,17 @@ Closure Mechanism::MakeClosure(const MechanismSpec& spec, std::vector<int>* offs
   std::vector<JointType> types;
   std::vector<std::string> names;
   if (spec.legs.empty()) throw InvalidMechanism("mechanism: no legs");
-  if (spec.legs.size() > 6) {
-    throw InvalidMechanism(
-        fmt::format("mechanism: {} legs, at most 6 are supported", spec.legs.size()));
+  if (spec.legs.size() > kMaxLegs) {
+    throw InvalidMechanism(fmt::format("mechanism: {} legs, at most {} are supported",
+                                       spec.legs.size(), kMaxLegs));
   }
   for (std::size_t l = 0; l < spec.legs.size(); ++l) {
     if (spec.legs[l].joints.empty()) {
       throw InvalidMechanism(fmt::format("leg {}: no joints", l + 1));
     }
-    if (spec.legs[l].joints.size() > 6) {
-      throw InvalidMechanism(fmt::format("leg {}: {} joints, at most 6 are supported", l + 1,
-                                         spec.legs[l].joints.size()));
+    if (spec.legs[l].joints.size() > kMaxLegJoints) {
+      throw InvalidMechanism(fmt::format("leg {}: {} joints, at most {} are supported", l + 1,
+                                         spec.legs[l].joints.size(), kMaxLegJoints));
     }
     offsets->push_back(static_cast<int>(types.size()));
     for (std::size_t j = 0; j < spec.legs[l].joints.size(); ++j) {

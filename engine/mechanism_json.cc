@@ -13,6 +13,7 @@
 
 #include "engine/chain_notation.h"
 #include "engine/error.h"
+#include "engine/json_limits.h"
 #include "engine/leg_closure.h"
 
 namespace pocsynth::engine {
@@ -116,19 +117,30 @@ Arrangement ReadArrangement(const Json& value, const std::string& where) {
   throw InvalidMechanism(fmt::format("{}: expected a preset name or a matrix", where));
 }
 
+// Matrix JSON given on the command line (--leg, --base, --platform);
+// positions are character offsets in the text.
+Json ParseMatrixText(const std::string& text, const std::string& where) {
+  if (const auto problem = FindJsonLimitProblem(text)) {
+    throw InvalidMechanism(fmt::format("{}: matrix JSON at char {}: {}", where,
+                                       CharOffset(text, problem->byte + 1), problem->detail));
+  }
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw InvalidMechanism(
+        fmt::format("{}: matrix is not valid JSON at char {}", where, CharOffset(text, e.byte)));
+  } catch (const Json::exception& e) {
+    // Any other parser failure the scan above did not foresee: still bad input.
+    throw InvalidMechanism(fmt::format("{}: matrix is not valid JSON: {}", where, e.what()));
+  }
+}
+
 }  // namespace
 
 LegSpec ParseLegText(const std::string& text, const std::string& leg_label) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '[') {
-    Json value;
-    try {
-      value = Json::parse(text);
-    } catch (const Json::parse_error& e) {
-      throw InvalidMechanism(fmt::format("{}: matrix is not valid JSON at char {}", leg_label,
-                                         CharOffset(text, e.byte)));
-    }
-    return LegFromMatrix(ReadIntMatrix(value, leg_label), leg_label);
+    return LegFromMatrix(ReadIntMatrix(ParseMatrixText(text, leg_label), leg_label), leg_label);
   }
   return ParseChain(text, leg_label);
 }
@@ -136,12 +148,7 @@ LegSpec ParseLegText(const std::string& text, const std::string& leg_label) {
 Arrangement ParseArrangementText(const std::string& text, const std::string& where) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '[') {
-    try {
-      return ReadArrangement(Json::parse(text), where);
-    } catch (const Json::parse_error& e) {
-      throw InvalidMechanism(
-          fmt::format("{}: matrix is not valid JSON at char {}", where, CharOffset(text, e.byte)));
-    }
+    return ReadArrangement(ParseMatrixText(text, where), where);
   }
   return ReadArrangement(Json(text), where);
 }
@@ -159,6 +166,10 @@ MechanismSpec SpecFromTexts(const std::vector<std::string>& legs, const std::str
 }
 
 MechanismSpec ParseMechanismJson(const std::string& text, const std::string& source) {
+  if (const auto problem = FindJsonLimitProblem(text)) {
+    throw InvalidMechanism(fmt::format("{}:{}: {}", source, LineColumn(text, problem->byte),
+                                       problem->detail));
+  }
   Json doc;
   try {
     doc = Json::parse(text);
@@ -171,6 +182,9 @@ MechanismSpec ParseMechanismJson(const std::string& text, const std::string& sou
     const std::size_t byte = TokenStart(text, e.byte > 0 ? e.byte - 1 : 0);
     throw InvalidMechanism(fmt::format("{}:{}: malformed JSON: {}", source,
                                        LineColumn(text, byte), detail));
+  } catch (const Json::exception& e) {
+    // Any other parser failure the limit scan did not foresee: still bad input.
+    throw InvalidMechanism(fmt::format("{}: malformed JSON: {}", source, e.what()));
   }
   if (!doc.is_object()) {
     throw InvalidMechanism(fmt::format("{}: the file must hold one JSON object", source));
@@ -245,11 +259,24 @@ MechanismSpec ReadMechanismFile(const std::string& path) {
   if (std::filesystem::is_directory(path, error)) {
     throw InvalidMechanism(fmt::format("{}: is a directory, not a mechanism file", path));
   }
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxMechanismFileBytes) {
+    throw InvalidMechanism(fmt::format("{}: {} bytes; a mechanism file has at most {} (1 MiB)",
+                                       path, size, kMaxMechanismFileBytes));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidMechanism(fmt::format("{}: cannot open file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseMechanismJson(text.str(), path);
+  // Read at most one byte past the limit: a pipe or device has no size to
+  // check first, and must not be read without end.
+  std::string text(kMaxMechanismFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxMechanismFileBytes) {
+    throw InvalidMechanism(fmt::format("{}: more than {} bytes (1 MiB); not a mechanism file",
+                                       path, kMaxMechanismFileBytes));
+  }
+  if (in.bad()) throw InvalidMechanism(fmt::format("{}: cannot read file", path));
+  return ParseMechanismJson(text, path);
 }
 
 }  // namespace pocsynth::engine

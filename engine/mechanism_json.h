@@ -2,6 +2,7 @@
 // legs and arrangements.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -9,11 +10,17 @@
 
 namespace pocsynth::engine {
 
+/// Largest mechanism file read. Six legs of six joints with matrices and a
+/// long name take a few kilobytes; the limit refuses a wrong file (an image,
+/// a log) before reading it, in bounded time and memory.
+inline constexpr std::uintmax_t kMaxMechanismFileBytes = std::uintmax_t{1} << 20;
+
 /// Parses a mechanism file's text. `source` names the file in messages;
 /// syntax errors give line:column, content errors the JSON path and leg.
 MechanismSpec ParseMechanismJson(const std::string& text, const std::string& source);
 
-/// Reads and parses a file. Throws InvalidMechanism if it cannot be read.
+/// Reads and parses a file. Throws InvalidMechanism if it cannot be read or
+/// is larger than kMaxMechanismFileBytes.
 MechanismSpec ReadMechanismFile(const std::string& path);
 
 /// A leg given as chain text or as matrix JSON text ("[[8,2],[2,9]]").

@@ -21,6 +21,13 @@ enum class Relation : std::uint8_t {
   kCoplanar = 5,
 };
 
+/// Most legs of a mechanism and joints of one leg (mechanism-format.md): the
+/// screw check's fixed-size matrices hold 6 x 6 joints and the catalogue
+/// packs the counts into 3 and 6 bits. Parsers stop at the first joint past
+/// the limit, so that a huge input costs no more than a small one.
+inline constexpr int kMaxLegs = 6;
+inline constexpr int kMaxLegJoints = 6;
+
 /// Paper's diagonal codes of the ordered topology matrix.
 inline constexpr int kRevoluteCode = 8;
 inline constexpr int kPrismaticCode = 9;
