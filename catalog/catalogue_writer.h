@@ -27,7 +27,10 @@ class CatalogueWriter {
   /// - a file that already holds a run is refused with an Error unless
   ///   `options.resume`, which continues its latest run: the parameters must
   ///   be the same JSON (else Error), resume_point() says where to restart;
-  /// - any other SQLite file, or another schema version, is refused (Error).
+  ///   a file to be resumed is checked first (PRAGMA quick_check), and a
+  ///   damaged one refused (Error);
+  /// - any other file, SQLite or not, or another schema version, is refused
+  ///   (Error) before anything is written to it.
   /// Throws Error or SqliteError.
   CatalogueWriter(const std::string& path, const WriterOptions& options);
   /// Rolls back rows added since the last CommitBatch; never throws. The run

@@ -20,7 +20,13 @@ foreach(source ${POCSYNTH_TEST_SOURCES})
     POCSYNTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     POCSYNTH_BINARY="$<TARGET_FILE:pocsynth>")
   add_dependencies(${target} pocsynth)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  # The input-limit cases must finish in bounded time: a hang or a quadratic
+  # parse fails them by this timeout rather than by a timed assertion.
+  set(timeout "")
+  if(target STREQUAL "cli_input_limits_test")
+    set(timeout PROPERTIES TIMEOUT 60)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${timeout})
 endforeach()
 
 # The Slurm job-array test starts a single-node cluster (root; installs

@@ -248,7 +248,15 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
 
   const std::string text = dir.File("text.db");
   std::ofstream(text) << "plain text, certainly not an SQLite database header at all\n";
-  EXPECT_THROW(CatalogueWriter writer(text, Options()), SqliteError);
+  // Named in the user's terms, not SQLite's ("file is not a database" on
+  // the first statement), and left as it was.
+  EXPECT_NE(ErrorMessage([&] { CatalogueWriter writer(text, Options()); })
+                .find(text + " is not a pocsynth catalogue (not an SQLite database)"),
+            std::string::npos);
+  std::ifstream in(text);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "plain text, certainly not an SQLite database header at all");
 }
 
 TEST(CatalogueWriter, ResumePointIsAtomicWithTheBatch) {
