@@ -34,12 +34,15 @@ static_assert(static_cast<int>(engine::ArrangementPreset::kGeneral) == 0 &&
 
 /// Page cache of the writing connection. Appends touch only the right edge
 /// of the tables, so a batch larger than the cache just reaches the WAL
-/// early; memory stays flat whatever the size of the run.
-constexpr int kCacheKibibytes = 8 * 1024;
+/// early. Small on purpose: a short run fills little of it and a long run
+/// all of it, so the cache size is what a long run adds to peak memory
+/// (issue 5: 8 MiB gave 1.39x the peak RSS of a run 10x shorter, 1 MiB 1.13x).
+constexpr int kCacheKibibytes = 1024;
 /// Page cache while FinishRun builds the query index. SQLite sizes the
 /// sorter's in-memory runs by the cache: measured on 1 M rows, 2 MiB builds
-/// the index in 0.33 s, 64 MiB in 0.75 s (one huge in-memory merge sort).
-constexpr int kIndexBuildCacheKibibytes = 2 * 1024;
+/// the index in 0.33 s, 64 MiB in 0.75 s (one huge in-memory merge sort);
+/// 1 MiB keeps the build's memory within the writer's.
+constexpr int kIndexBuildCacheKibibytes = 1024;
 /// WAL pages (4 KiB) before an automatic checkpoint: fewer, larger
 /// checkpoints than SQLite's default of 1000 keep inserts streaming.
 constexpr int kWalAutocheckpointPages = 16384;

@@ -86,6 +86,17 @@ int RunBench(const BenchOptions& options) {
     }
     return std::pair(Since(t0), summary);
   };
+  // The same catalogue with the legs and no mechanism: what the rows add to
+  // it is the per-row size (the leg table is fixed, whatever the run's size).
+  {
+    catalog::WriterOptions writer_options;
+    writer_options.program_version = ProgramVersion();
+    catalog::CatalogueWriter writer((dir / "legs.db").string(), writer_options);
+    AddJobLegs(writer, legs);
+    writer.CommitBatch(0);
+    writer.FinishRun();
+  }
+  const std::uintmax_t legs_bytes = std::filesystem::file_size(dir / "legs.db");
   const auto [analyse_seconds, analysed] = run(false, false, "analyse");
   const auto [store_seconds, stored] = run(false, true, "store");
   const auto [verify_seconds, verified] = run(true, true, "verify");
@@ -108,7 +119,9 @@ int RunBench(const BenchOptions& options) {
       {"verified", verified.verified},
       {"verified_seconds", verify_seconds},
       {"verified_per_second", static_cast<double>(verified.verified) / verify_seconds},
-      {"catalogue_bytes_per_row", static_cast<double>(bytes) / std::max<std::uint64_t>(stored.stored, 1)},
+      {"catalogue_bytes", bytes},
+      {"catalogue_bytes_per_row", static_cast<double>(bytes - std::min(bytes, legs_bytes)) /
+                                      static_cast<double>(std::max<std::uint64_t>(stored.stored, 1))},
       {"peak_rss_bytes", PeakRssBytes()}};
   if (options.json) {
     std::printf("%s\n", out.dump(2).c_str());

@@ -339,9 +339,13 @@ bool Project(const Legs& legs, JointVector& q, Kinematics& kinematics) {
     if (norm < kClosureTolerance) return true;
     if (!(norm < 1.0)) return false;  // diverging, or not a number
     const ClosureMatrix jacobian = ClosureJacobian(kinematics.twists, legs.total());
-    Eigen::JacobiSVD<ClosureMatrix> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    svd.setThreshold(kNewtonCut);
-    q -= svd.solve(e);
+    // A rank-revealing QR with the same relative cut gives the minimum-norm
+    // step on the retained rank, like a truncated SVD, at a fraction of the
+    // cost; ranks that decide a result still come from the SVD (AnalysePose).
+    Eigen::CompleteOrthogonalDecomposition<ClosureMatrix> decomposition;
+    decomposition.setThreshold(kNewtonCut);
+    decomposition.compute(jacobian);
+    q -= decomposition.solve(e);
     legs.Evaluate(q, kinematics);
   }
   return Legs::Residual(kinematics).norm() < kClosureTolerance;

@@ -34,9 +34,10 @@ using testing::CommandResult;
 using testing::RunPocsynth;
 using testing::ShellQuote;
 
-/// A run of about two seconds here (41 200 candidates, 34 150 rows): long
-/// enough to be interrupted at several points, short enough for CI.
-const std::vector<std::string> kRunArgs = {"--legs", "2", "--max-joints", "4", "--verify",
+/// A run of a few seconds here (247 200 candidates, 1 to 6 legs): long enough
+/// to be interrupted at several points and to commit more than once before
+/// it ends (every 50 000 rows or every second), short enough for CI.
+const std::vector<std::string> kRunArgs = {"--legs", "1-6", "--max-joints", "4", "--verify",
                                            "none", "--threads", "2"};
 
 std::string Joined(const std::vector<std::string>& args) {
