@@ -18,4 +18,18 @@ inline engine::Mechanism ThreeUps() {
   return engine::Mechanism(spec);
 }
 
+/// Tsai's 3-UPU (R_|_R-P-R_|_R; 1||5; 2||4, coplanar base and platform): five-
+/// joint legs of five degrees of freedom each, so the loops really cut
+/// (3T), unlike six-DOF legs whose POC sets are the whole space.
+inline engine::Mechanism TsaiThreeUpu() {
+  engine::MechanismSpec spec;
+  for (int i = 0; i < 3; ++i) {
+    spec.legs.push_back(
+        engine::ParseLegText("R_|_R-P-R_|_R; 1||5; 2||4", "leg " + std::to_string(i + 1)));
+  }
+  spec.base.preset = engine::ArrangementPreset::kCoplanar;
+  spec.platform.preset = engine::ArrangementPreset::kCoplanar;
+  return engine::Mechanism(spec);
+}
+
 }  // namespace pocsynth::bench

@@ -36,12 +36,16 @@ void BM_LegPoc(benchmark::State& state) {
 BENCHMARK(BM_LegPoc);
 
 // Steps 4-9 alone: loops and intersection on three cached leg POC sets.
+// 3 x U-P-S has six-DOF legs (every set is the whole space); Tsai's 3-UPU
+// has five-DOF legs, whose sums and intersections are real work.
 void BM_PocIntersectionWithCachedLegs(benchmark::State& state) {
-  const Mechanism m = ThreeUps();
+  const Mechanism m = state.range(0) == 0 ? ThreeUps() : bench::TsaiThreeUpu();
+  state.SetLabel(state.range(0) == 0 ? "3-UPS" : "3-UPU (Tsai)");
   const Realisation geometry = RealiseGeometry(m, 1);
   std::vector<TwistSpace> legs;
   for (int l = 0; l < 3; ++l) {
-    legs.push_back(ComputeLegPoc(m.closure(), m.Global(l, 0), 6, geometry.axes).space);
+    legs.push_back(
+        ComputeLegPoc(m.closure(), m.Global(l, 0), m.joint_count(l), geometry.axes).space);
   }
   for (auto _ : state) {
     TwistSpace platform = legs[0];
@@ -54,7 +58,15 @@ void BM_PocIntersectionWithCachedLegs(benchmark::State& state) {
     benchmark::DoNotOptimize(platform.xi_r());
   }
 }
-BENCHMARK(BM_PocIntersectionWithCachedLegs);
+BENCHMARK(BM_PocIntersectionWithCachedLegs)->Arg(0)->Arg(1);
+
+// The whole procedure on Tsai's 3-UPU (five-DOF legs).
+void BM_PocAnalysisTsai(benchmark::State& state) {
+  const Mechanism m = bench::TsaiThreeUpu();
+  std::uint64_t seed = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(AnalyzePoc(m, seed++));
+}
+BENCHMARK(BM_PocAnalysisTsai);
 
 }  // namespace
 }  // namespace pocsynth::engine

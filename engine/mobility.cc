@@ -65,7 +65,7 @@ const char* PocStatusName(PocStatus status) {
   return "?";
 }
 
-PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed) {
+PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed, bool name_directions) {
   PocResult result;
   const Closure& closure = mechanism.closure();
   // The rules decide parallelism, containment and the derived translations
@@ -120,7 +120,7 @@ PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed) {
   result.r = rotations.dim();
   if (result.dof == 0) result.t = result.r = 0;
   result.label = MotionLabel(result.t, result.r);
-  if (result.t + result.r > 0) {
+  if (name_directions && result.t + result.r > 0) {
     result.translations = NameDirections(translations, mechanism, directions);
     result.rotations = NameDirections(rotations, mechanism, directions);
   }

@@ -56,6 +56,9 @@ struct PocResult {
 inline constexpr std::uint64_t kDefaultPocSeed = 0x5eed;
 
 /// Runs the procedure. The result does not depend on `seed` (a test checks).
-PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed = kDefaultPocSeed);
+/// Without `name_directions` the translations and rotations are left
+/// unnamed (an enumeration stores only t and r).
+PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed = kDefaultPocSeed,
+                     bool name_directions = true);
 
 }  // namespace pocsynth::engine

@@ -18,30 +18,31 @@ double RelativeCut(double absolute, double max_pivot) {
   return max_pivot > absolute ? absolute / max_pivot : 1.0;
 }
 
-// Orthonormal null space of a unit-scale matrix (at most 12 columns), by
-// full-pivot LU with the absolute cut kTwistTolerance.
+// Orthonormal basis of the null space of a unit-scale matrix m (at most 6
+// columns): the orthogonal complement of its row space, read off the Q of a
+// column-pivoted QR of m^T (the first rank columns of Q span the row space,
+// the others its complement), with the absolute cut kTwistTolerance.
 template <int Rows>
-Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12> Kernel(
-    const Eigen::Matrix<double, Rows, Eigen::Dynamic, 0, Rows, 12>& m) {
-  using Result = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
-  if (m.cols() == 0) return Result(0, 0);
-  Eigen::FullPivLU<Eigen::Matrix<double, Rows, Eigen::Dynamic, 0, Rows, 12>> lu(m);
-  lu.setThreshold(RelativeCut(kTwistTolerance, lu.maxPivot()));
-  if (lu.rank() == m.cols()) return Result(m.cols(), 0);
-  // LU's kernel vectors have arbitrary scale; make them orthonormal so that
-  // the absolute cuts downstream see unit-scale vectors.
-  const Result kernel = lu.kernel();
-  Eigen::HouseholderQR<Result> qr(kernel);
-  return qr.householderQ() * Result::Identity(kernel.rows(), kernel.cols());
+Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> Kernel(
+    const Eigen::Matrix<double, Rows, Eigen::Dynamic, 0, Rows, 6>& m) {
+  using Result = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  const Eigen::Index n = m.cols();
+  if (n == 0) return Result(0, 0);
+  const Eigen::Matrix<double, Eigen::Dynamic, Rows, 0, 6, Rows> transposed = m.transpose();
+  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, Rows, 0, 6, Rows>> qr(
+      transposed);
+  qr.setThreshold(RelativeCut(kTwistTolerance, qr.maxPivot()));
+  const Eigen::Index rank = qr.rank();
+  const Result q = qr.householderQ();
+  return q.rightCols(n - rank);
 }
 
 // Column-pivoted QR reveals the rank of these small, generic, unit-scale
 // matrices as reliably as the SVD (genuine pivots stay above ~1e-4, round-
 // off near 1e-15) at a fraction of the cost; Q's leading columns are an
 // orthonormal basis of the span.
-TwistBasis SpanBasis(const Twists12& twists) {
+TwistBasis SpanBasis(const Twists12& twists, double scale) {
   if (twists.cols() == 0) return TwistBasis(6, 0);
-  const double scale = std::max(1.0, twists.colwise().norm().maxCoeff());
   Eigen::ColPivHouseholderQR<Twists12> qr(twists);
   qr.setThreshold(RelativeCut(kTwistTolerance * scale, qr.maxPivot()));
   const Eigen::Index rank = qr.rank();
@@ -53,8 +54,9 @@ TwistBasis SpanBasis(const Twists12& twists) {
 
 TwistSpace TwistSpace::Span(const Matrix6X& twists) {
   TwistSpace result;
+  const double scale = std::max(1.0, twists.colwise().norm().maxCoeff());
   if (twists.cols() <= 12) {
-    result.basis_ = SpanBasis(twists);
+    result.basis_ = SpanBasis(twists, scale);
     return result;
   }
   // Wider inputs (not formed by the engine itself): reduce 12 at a time.
@@ -63,7 +65,7 @@ TwistSpace TwistSpace::Span(const Matrix6X& twists) {
     const Eigen::Index count = std::min<Eigen::Index>(6, twists.cols() - first);
     Twists12 both(6, partial.dim() + count);
     both << partial.basis_, twists.middleCols(first, count);
-    partial.basis_ = SpanBasis(both);
+    partial.basis_ = SpanBasis(both, scale);
   }
   return partial;
 }
@@ -75,27 +77,34 @@ Subspace3 TwistSpace::Rotations() const {
 Subspace3 TwistSpace::Translations() const {
   // Combinations with zero angular part: the kernel of the angular block.
   if (dim() == 0) return {};
-  const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12> angular = basis_.topRows<3>();
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 6> angular = basis_.topRows<3>();
   const auto kernel = Kernel<3>(angular);
   return Subspace3::SpanOfColumns(basis_.bottomRows<3>() * kernel);
 }
 
 TwistSpace TwistSpace::Sum(const TwistSpace& a, const TwistSpace& b) {
-  Twists12 both(6, a.dim() + b.dim());
-  both << a.basis_, b.basis_;
+  // A + B = A ⊕ span((I - A A^T) B): only B's part outside A needs a
+  // decomposition, and A's orthonormal basis is kept as it is.
+  if (a.dim() == 0) return b;
+  if (b.dim() == 0 || a.dim() == 6) return a;
+  const TwistBasis rest = b.basis_ - a.basis_ * (a.basis_.transpose() * b.basis_);
+  const TwistBasis extra = SpanBasis(rest, /*scale=*/1.0);
   TwistSpace result;
-  result.basis_ = SpanBasis(both);
+  result.basis_.resize(6, a.dim() + extra.cols());
+  result.basis_ << a.basis_, extra;
   return result;
 }
 
 TwistSpace TwistSpace::Intersect(const TwistSpace& a, const TwistSpace& b) {
-  // x = A p = B q  <=>  [A -B] [p; q] = 0.
+  // x = A p lies in B iff (I - B B^T) A p = 0: A ∩ B = A ker((I - B B^T) A),
+  // orthonormal as it stands (A and the kernel basis both are).
   if (a.dim() == 0 || b.dim() == 0) return {};
-  Twists12 stacked(6, a.dim() + b.dim());
-  stacked << a.basis_, -b.basis_;
-  const auto kernel = Kernel<6>(stacked);
+  if (b.dim() == 6) return a;
+  const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> outside =
+      a.basis_ - b.basis_ * (b.basis_.transpose() * a.basis_);
+  const auto kernel = Kernel<6>(outside);
   TwistSpace result;
-  result.basis_ = SpanBasis(a.basis_ * kernel.topRows(a.dim()));
+  result.basis_ = a.basis_ * kernel;
   return result;
 }
 

@@ -53,7 +53,8 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
   try {
     const engine::Mechanism mechanism = MechanismOf(item, table);
     out.closure_signature = ClosureSignature(mechanism);
-    const engine::PocResult poc = engine::AnalyzePoc(mechanism);
+    const engine::PocResult poc = engine::AnalyzePoc(mechanism, engine::kDefaultPocSeed,
+                                                        /*name_directions=*/false);
     out.outcome = Outcome::kAnalysed;
     out.dof = poc.dof;
     out.t = poc.t;

@@ -212,10 +212,16 @@ TEST_F(CatalogueFaultsTest, KillNineAtRandomPointsFourTimesThenResumeGivesTheWho
   // (leg table, batches, the final index build) on a fast or a slow machine.
   std::mt19937 random(20261212);
   std::uniform_real_distribution<double> fraction(0.15, 0.7);
+  const double total = std::stod(Scalar(Path("whole.db"), "SELECT resume_point FROM runs"));
   int killed = 0;
   for (int attempt = 0; attempt < 4; ++attempt) {
+    // A resumed run has only what is left to do: the delay is a fraction of
+    // that remaining time, or later kills would come after it has finished.
+    const double done =
+        HoldsARun(db) ? std::stod(Scalar(db, "SELECT resume_point FROM runs")) / total : 0.0;
     const pid_t pid = Spawn(Enumerate(db, attempt > 0), Path("log.txt"));
-    std::this_thread::sleep_for(std::chrono::duration<double>(fraction(random) * seconds));
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(fraction(random) * seconds * (1.0 - done)));
     ::kill(pid, SIGKILL);
     const int status = Wait(pid);
     if (status == -SIGKILL) ++killed;
