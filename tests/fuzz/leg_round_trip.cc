@@ -1,0 +1,44 @@
+// The round-trip oracle: printed chain and closed matrix read back.
+#include "tests/fuzz/leg_round_trip.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "engine/chain_notation.h"
+#include "engine/error.h"
+#include "engine/leg_closure.h"
+
+namespace pocsynth::fuzz {
+
+namespace {
+
+[[noreturn]] void Fail(const std::string& what, const std::string& detail) {
+  std::fprintf(stderr, "pocsynth fuzz: round trip broken: %s: %s\n", what.c_str(),
+               detail.c_str());
+  std::abort();
+}
+
+}  // namespace
+
+void CheckLegRoundTrips(const engine::Closure& leg) {
+  using engine::OperatorStyle;
+  const engine::TopologyMatrix matrix = engine::ClosedMatrix(leg);
+  std::string step = "printing";
+  try {
+    for (OperatorStyle style : {OperatorStyle::kAscii, OperatorStyle::kUnicode}) {
+      step = "printing";
+      const std::string printed = engine::PrintChain(leg, style);
+      step = "reading back '" + printed + "'";
+      const engine::Closure again = engine::CloseLeg(engine::ParseChain(printed, "printed"));
+      if (engine::ClosedMatrix(again) != matrix) Fail(step, "closes to another matrix");
+    }
+    step = "reading back the closed matrix";
+    const engine::Closure again = engine::CloseLeg(engine::LegFromMatrix(matrix, "closed"));
+    if (engine::ClosedMatrix(again) != matrix) Fail(step, "closes to another matrix");
+  } catch (const Error& e) {
+    Fail(step, e.what());
+  }
+}
+
+}  // namespace pocsynth::fuzz

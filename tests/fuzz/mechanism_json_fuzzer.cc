@@ -1,0 +1,26 @@
+// libFuzzer target: the JSON mechanism reader, then what `analyze` does next:
+// close the mechanism, run the POC procedure, print every leg's chain.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "engine/error.h"
+#include "engine/leg_closure.h"
+#include "engine/mechanism.h"
+#include "engine/mechanism_json.h"
+#include "engine/mobility.h"
+#include "tests/fuzz/leg_round_trip.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace pocsynth;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const engine::Mechanism mechanism(engine::ParseMechanismJson(text, "fuzz.json"));
+    engine::AnalyzePoc(mechanism);
+    for (const engine::LegSpec& leg : mechanism.spec().legs) {
+      fuzz::CheckLegRoundTrips(engine::CloseLeg(leg));
+    }
+  } catch (const Error&) {
+  }
+  return 0;
+}
