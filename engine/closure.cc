@@ -217,8 +217,12 @@ void Closure::Saturate(const std::string& where, const std::string& stated) {
     // lies in the plane: a revolute axis that shares a common point with an
     // axis of a coplanar class and is normal to that class's normal joins
     // the class (only if it is in no other plane class: an axis belongs to
-    // at most one).
-    for (int i = 0; i < n; ++i) {
+    // at most one). Only once every relation is stated (Finalize): derived
+    // earlier, the membership would let a later `#` on that axis merge the
+    // two planes, so the closure would depend on the order of the clauses
+    // (fuzzer: `R#R*R#R; 1||3` read back from its closed matrix put R4 in
+    // the plane of R1, R2).
+    for (int i = 0; i < n && assume_generic_planes_; ++i) {
       if (types_[i] != JointType::kRevolute || in_plane_[i] || !in_point_[i]) continue;
       for (int j = 0; j < n; ++j) {
         if (j == i || !in_plane_[j] || !CommonPoint(i, j)) continue;

@@ -68,6 +68,55 @@ std::string LineColumn(const std::string& text, std::size_t byte) {
   return fmt::format("{}:{}", line, column);
 }
 
+// The number nlohmann's out_of_range.406 names but does not place ("number
+// overflow parsing '1e400'": beyond a double); empty if the message differs.
+std::string OverflowToken(const Json::out_of_range& e) {
+  const std::string what = e.what();
+  const auto open = what.find('\'');
+  const auto close = what.rfind('\'');
+  if (open == std::string::npos || close <= open + 1) return "";
+  return what.substr(open + 1, close - open - 1);
+}
+
+// Start byte of that number: the parser stops at the first one, so it is the
+// first occurrence outside strings that starts a number; text.size() if none.
+std::size_t NumberByte(const std::string& text, const std::string& token) {
+  auto in_number = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' ||
+           c == '+' || c == '-';
+  };
+  bool in_string = false;
+  for (std::size_t i = 0; !token.empty() && i < text.size(); ++i) {
+    if (in_string) {
+      if (text[i] == '\\') {
+        ++i;
+      } else if (text[i] == '"') {
+        in_string = false;
+      }
+    } else if (text[i] == '"') {
+      in_string = true;
+    } else if (text.compare(i, token.size(), token) == 0 && (i == 0 || !in_number(text[i - 1]))) {
+      return i;
+    }
+  }
+  return text.size();
+}
+
+// A matrix text (--leg, --base, --platform) as JSON; messages give the char.
+Json ParseMatrixJson(const std::string& text, const std::string& where) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw InvalidMechanism(
+        fmt::format("{}: matrix is not valid JSON at char {}", where, CharOffset(text, e.byte)));
+  } catch (const Json::out_of_range& e) {
+    // CharOffset takes nlohmann's one-past-the-character byte.
+    const std::string token = OverflowToken(e);
+    throw InvalidMechanism(fmt::format("{}: matrix number {} at char {} is out of range", where,
+                                       token, CharOffset(text, NumberByte(text, token) + 1)));
+  }
+}
+
 std::vector<std::vector<int>> ReadIntMatrix(const Json& value, const std::string& where) {
   if (!value.is_array() || value.empty()) {
     throw InvalidMechanism(fmt::format("{}: a matrix must be a non-empty array of rows", where));
@@ -121,14 +170,7 @@ Arrangement ReadArrangement(const Json& value, const std::string& where) {
 LegSpec ParseLegText(const std::string& text, const std::string& leg_label) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '[') {
-    Json value;
-    try {
-      value = Json::parse(text);
-    } catch (const Json::parse_error& e) {
-      throw InvalidMechanism(fmt::format("{}: matrix is not valid JSON at char {}", leg_label,
-                                         CharOffset(text, e.byte)));
-    }
-    return LegFromMatrix(ReadIntMatrix(value, leg_label), leg_label);
+    return LegFromMatrix(ReadIntMatrix(ParseMatrixJson(text, leg_label), leg_label), leg_label);
   }
   return ParseChain(text, leg_label);
 }
@@ -136,12 +178,7 @@ LegSpec ParseLegText(const std::string& text, const std::string& leg_label) {
 Arrangement ParseArrangementText(const std::string& text, const std::string& where) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '[') {
-    try {
-      return ReadArrangement(Json::parse(text), where);
-    } catch (const Json::parse_error& e) {
-      throw InvalidMechanism(
-          fmt::format("{}: matrix is not valid JSON at char {}", where, CharOffset(text, e.byte)));
-    }
+    return ReadArrangement(ParseMatrixJson(text, where), where);
   }
   return ReadArrangement(Json(text), where);
 }
@@ -171,6 +208,10 @@ MechanismSpec ParseMechanismJson(const std::string& text, const std::string& sou
     const std::size_t byte = TokenStart(text, e.byte > 0 ? e.byte - 1 : 0);
     throw InvalidMechanism(fmt::format("{}:{}: malformed JSON: {}", source,
                                        LineColumn(text, byte), detail));
+  } catch (const Json::out_of_range& e) {
+    const std::string token = OverflowToken(e);
+    throw InvalidMechanism(fmt::format("{}:{}: number {} is out of range", source,
+                                       LineColumn(text, NumberByte(text, token)), token));
   }
   if (!doc.is_object()) {
     throw InvalidMechanism(fmt::format("{}: the file must hold one JSON object", source));

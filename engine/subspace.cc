@@ -16,6 +16,9 @@ Subspace3 Subspace3::Span(const Eigen::Matrix3Xd& vectors) {
   // An absolute cut, as a fraction of the largest pivot (1: all tiny, rank 0).
   qr.setThreshold(qr.maxPivot() > kSubspaceTolerance ? kSubspaceTolerance / qr.maxPivot() : 1.0);
   const Eigen::Index rank = qr.rank();
+  // Q times an empty block makes Eigen offset a null pointer (UB): rank 0 is
+  // the empty basis already.
+  if (rank == 0) return result;
   result.basis_ = qr.householderQ() * Eigen::Matrix<double, 3, Eigen::Dynamic>::Identity(3, rank);
   return result;
 }

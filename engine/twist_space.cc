@@ -42,6 +42,8 @@ TwistSpace TwistSpace::Span(const Matrix6X& twists) {
   Eigen::ColPivHouseholderQR<Matrix6X> qr(twists);
   qr.setThreshold(RelativeCut(kTwistTolerance * scale, qr.maxPivot()));
   const Eigen::Index rank = qr.rank();
+  // As in Subspace3::Span: an empty block makes Eigen offset a null pointer.
+  if (rank == 0) return result;
   result.basis_ = (qr.householderQ() * Eigen::Matrix<double, 6, Eigen::Dynamic>::Identity(6, rank));
   return result;
 }

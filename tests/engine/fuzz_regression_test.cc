@@ -1,0 +1,104 @@
+// Every finding of the fuzz targets (tests/fuzz), kept as data: the input
+// that crashed, and the clean outcome it has now. The same inputs are in the
+// fuzz seed corpora (tests/fuzz/corpus/<target>/crash-*).
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/chain_notation.h"
+#include "engine/error.h"
+#include "engine/leg_closure.h"
+#include "engine/mechanism.h"
+#include "engine/mechanism_json.h"
+#include "engine/mobility.h"
+#include "engine/subspace.h"
+#include "engine/twist_space.h"
+
+namespace pocsynth::engine {
+namespace {
+
+/// A reader's input and the one-line message it must throw.
+struct RejectedInput {
+  const char* reader;  ///< "leg", "base" or "file"
+  std::string input;
+  std::string message;
+};
+
+void PrintTo(const RejectedInput& c, std::ostream* os) { *os << c.reader << ": " << c.input; }
+
+void Read(const RejectedInput& c) {
+  const std::string reader = c.reader;
+  if (reader == "leg") {
+    ParseLegText(c.input, "leg 1");
+  } else if (reader == "base") {
+    ParseArrangementText(c.input, "base");
+  } else {
+    ParseMechanismJson(c.input, "m.json");
+  }
+}
+
+class FuzzRegressionRejects : public ::testing::TestWithParam<RejectedInput> {};
+
+TEST_P(FuzzRegressionRejects, WithOneLineNamingWhereAndWhat) {
+  const RejectedInput& c = GetParam();
+  try {
+    Read(c);
+    FAIL() << "accepted";
+  } catch (const InvalidMechanism& e) {
+    EXPECT_EQ(std::string(e.what()), c.message);
+  }
+  // Any other exception escapes and fails the test: before the fix it was
+  // nlohmann's out_of_range, reported by `analyze` as an internal error.
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Findings, FuzzRegressionRejects,
+    ::testing::Values(
+        // matrix_reader: a number beyond a double is nlohmann's out_of_range.406,
+        // not a parse_error (the fuzzer's input, then the minimal forms).
+        RejectedInput{"leg", "[[9,2],[1e429496729732,4\xe1\xe1]",
+                      "leg 1: matrix number 1e429496729732 at char 9 is out of range"},
+        RejectedInput{"leg", "[[8,1e400],[1e400,8]]",
+                      "leg 1: matrix number 1e400 at char 5 is out of range"},
+        RejectedInput{"base", " [[0,-1E+999],[0,0]]",
+                      "base: matrix number -1E+999 at char 6 is out of range"},
+        RejectedInput{"file", "{\"legs\": [{\"chain\": \"R\"}], \"base\": [[1e400]]}",
+                      "m.json:1:38: number 1e400 is out of range"},
+        // The same token inside a string earlier is not the number.
+        RejectedInput{"file", "{\"name\": \"1e400\",\n \"legs\": [{\"matrix\": [[0.51e400]]}]}",
+                      "m.json:2:24: number 0.51e400 is out of range"}));
+
+// mechanism_json: UBSan "applying non-zero offset to null pointer" in Eigen's
+// Householder product when a span has rank 0 (Q times an empty block). The
+// analysis of this literature mechanism reached it; the sanitizer build runs
+// these tests.
+TEST(FuzzRegression, RankZeroSpansAreEmpty) {
+  EXPECT_EQ(Subspace3::Span(Eigen::Matrix3Xd::Zero(3, 2)).dim(), 0);
+  EXPECT_EQ(TwistSpace::Span(Matrix6X::Zero(6, 3)).dim(), 0);
+}
+
+TEST(FuzzRegression, AnalysesThe3PuuWhoseRotationSpaceIsEmpty) {
+  const Mechanism mechanism(ParseMechanismJson(
+      R"({"name": "3-PUU translational", "legs": [{"chain": "P-R_|_R||R_|_R; 2||5",)"
+      R"( "count": 3}], "base": "parallel"})",
+      "m.json"));
+  const PocResult poc = AnalyzePoc(mechanism);
+  EXPECT_EQ(poc.label, "3T");
+  EXPECT_EQ(poc.dof, 3);
+}
+
+// chain_parser: the closed matrix read back closed to another matrix. R3 lies
+// in the plane of R1, R2 (parallel to R1, through a point of R2) and is in
+// a plane of its own with R4; the matrix states 2*3 before 3#4, and deriving
+// the membership then made 3#4 merge the planes (R4 in the plane of R1, R2).
+TEST(FuzzRegression, ClosedMatrixReadsBackToItselfWhateverTheClauseOrder) {
+  for (const char* chain : {"R#R*R#R; 1||3", "P_|_P_|_R#R*R#R; 5||3"}) {
+    const TopologyMatrix closed = ClosedMatrix(CloseLeg(ParseChain(chain, "leg 1")));
+    EXPECT_EQ(ClosedMatrix(CloseLeg(LegFromMatrix(closed, "leg 1"))), closed) << chain;
+  }
+  EXPECT_EQ(ClosedMatrix(CloseLeg(ParseChain("R#R*R#R; 1||3", "leg 1"))),
+            (TopologyMatrix{{8, 5, 1, 0}, {5, 8, 4, 0}, {1, 4, 8, 5}, {0, 0, 5, 8}}));
+}
+
+}  // namespace
+}  // namespace pocsynth::engine
