@@ -279,6 +279,18 @@ std::string PrintChain(const Closure& leg, OperatorStyle style) {
       return false;  // a subset the generic-plane assumption rejects
     }
   };
+  // A coplanarity that a stronger code hides (2#4 shown as _|_) can decide
+  // whether an axis joins another plane (an axis is in one plane class), so
+  // the display codes alone may close to other codes: then state those too.
+  if (!gives_all_codes(rebuilt)) {
+    for (int i = 0; i < f; ++i) {
+      for (int j = i + 1; j < f; ++j) {
+        if (leg.Coplanar(i, j) && leg.DisplayCode(i, j) != Relation::kCoplanar) {
+          rebuilt.clauses.push_back({i, j, Relation::kCoplanar, "printer"});
+        }
+      }
+    }
+  }
   for (std::size_t k = rebuilt.clauses.size(); k-- > neighbour_clauses;) {
     LegSpec without = rebuilt;
     without.clauses.erase(without.clauses.begin() + static_cast<std::ptrdiff_t>(k));

@@ -100,5 +100,15 @@ TEST(FuzzRegression, ClosedMatrixReadsBackToItselfWhateverTheClauseOrder) {
             (TopologyMatrix{{8, 5, 1, 0}, {5, 8, 4, 0}, {1, 4, 8, 5}, {0, 0, 5, 8}}));
 }
 
+// chain_parser: the printed chain closed to another matrix. R2 # R4 is
+// shown as _|_ and the printer wrote only shown codes; without 2#4, R4 (in
+// no plane) joins the plane of R1, R3 through its common point with R3.
+TEST(FuzzRegression, PrintedChainStatesACoplanarityItsCodeHides) {
+  const Closure leg = CloseLeg(ParseChain("U_|_S_|_R; 2_|_ 4; 3#1;1_|_ 5;  2#4", "leg 1"));
+  const std::string printed = PrintChain(leg);
+  EXPECT_EQ(printed, "R_|_R_|_R*R*R_|_R; 1#3; 1_|_5; 2_|_4; 2#4");
+  EXPECT_EQ(ClosedMatrix(CloseLeg(ParseChain(printed, "leg 1"))), ClosedMatrix(leg));
+}
+
 }  // namespace
 }  // namespace pocsynth::engine

@@ -34,8 +34,24 @@ void CheckLegRoundTrips(const engine::Closure& leg) {
       if (engine::ClosedMatrix(again) != matrix) Fail(step, "closes to another matrix");
     }
     step = "reading back the closed matrix";
-    const engine::Closure again = engine::CloseLeg(engine::LegFromMatrix(matrix, "closed"));
-    if (engine::ClosedMatrix(again) != matrix) Fail(step, "closes to another matrix");
+    engine::LegSpec from_matrix = engine::LegFromMatrix(matrix, "closed");
+    if (engine::ClosedMatrix(engine::CloseLeg(from_matrix)) != matrix) {
+      // One code per pair cannot carry a coplanarity that a stronger code
+      // hides (mechanism-format.md: "the engine keeps them all"), and it can
+      // matter (an axis is in one plane class). Then the display codes plus
+      // the hidden coplanarities must give the matrix back; else a finding.
+      step = "reading back the closed matrix with its hidden coplanarities";
+      for (int i = 0; i < leg.size(); ++i) {
+        for (int j = i + 1; j < leg.size(); ++j) {
+          if (leg.Coplanar(i, j) && leg.DisplayCode(i, j) != engine::Relation::kCoplanar) {
+            from_matrix.clauses.push_back({i, j, engine::Relation::kCoplanar, "hidden"});
+          }
+        }
+      }
+      if (engine::ClosedMatrix(engine::CloseLeg(from_matrix)) != matrix) {
+        Fail(step, "closes to another matrix");
+      }
+    }
   } catch (const Error& e) {
     Fail(step, e.what());
   }

@@ -11,9 +11,10 @@ namespace pocsynth::fuzz {
 inline constexpr int kMaxClosedJoints = 6;
 
 /// Prints `leg` in both operator styles and reads each back, and reads its
-/// closed matrix back; every one must close to the same matrix. Aborts (a
-/// finding) otherwise, or if any step throws: the printed forms of a valid
-/// leg are valid.
+/// closed matrix back (with the coplanarities its codes hide, where those
+/// matter); every one must close to the same matrix. Aborts (a finding)
+/// otherwise, or if any step throws: the printed forms of a valid leg are
+/// valid.
 void CheckLegRoundTrips(const engine::Closure& leg);
 
 }  // namespace pocsynth::fuzz
