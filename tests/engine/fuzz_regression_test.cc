@@ -57,11 +57,11 @@ INSTANTIATE_TEST_SUITE_P(
         // matrix_reader: a number beyond a double is nlohmann's out_of_range.406,
         // not a parse_error (the fuzzer's input, then the minimal forms).
         RejectedInput{"leg", "[[9,2],[1e429496729732,4\xe1\xe1]",
-                      "leg 1: matrix number 1e429496729732 at char 9 is out of range"},
+                      "leg 1: matrix JSON at char 9: number 1e429496729732 is out of range"},
         RejectedInput{"leg", "[[8,1e400],[1e400,8]]",
-                      "leg 1: matrix number 1e400 at char 5 is out of range"},
+                      "leg 1: matrix JSON at char 5: number 1e400 is out of range"},
         RejectedInput{"base", " [[0,-1E+999],[0,0]]",
-                      "base: matrix number -1E+999 at char 6 is out of range"},
+                      "base: matrix JSON at char 6: number -1E+999 is out of range"},
         RejectedInput{"file", "{\"legs\": [{\"chain\": \"R\"}], \"base\": [[1e400]]}",
                       "m.json:1:38: number 1e400 is out of range"},
         // The same token inside a string earlier is not the number.
