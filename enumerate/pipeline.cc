@@ -3,7 +3,9 @@
 #include "enumerate/pipeline.h"
 
 #include <algorithm>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <unordered_set>
 
 #include <oneapi/tbb/global_control.h>
@@ -69,35 +71,46 @@ PipelineSummary RunPipeline(const MechanismSource& source, const LegTable& table
   Deduplicator deduplicator;
   std::uint64_t next = options.begin;
   const std::size_t tokens = static_cast<std::size_t>(std::max(1, options.threads)) * 16;
+  // The batches in flight are owned here, not by the pipeline: when a stage
+  // throws (a full disk in the writer), oneTBB cancels the pipeline without
+  // destroying the objects it was passing between stages (LeakSanitizer
+  // showed them lost), so ownership stays where an exception unwinds.
+  std::mutex in_flight_mutex;
+  std::map<std::uint64_t, std::unique_ptr<Batch>> in_flight;  // by first item
   tbb::parallel_pipeline(
       tokens,
-      tbb::make_filter<void, std::shared_ptr<Batch>>(
+      tbb::make_filter<void, Batch*>(
           tbb::filter_mode::serial_in_order,
-          [&](tbb::flow_control& control) -> std::shared_ptr<Batch> {
+          [&](tbb::flow_control& control) -> Batch* {
             if (next >= end || (options.stop != nullptr && options.stop->load())) {
               control.stop();
               return nullptr;
             }
-            auto batch = std::make_shared<Batch>();
+            auto batch = std::make_unique<Batch>();
             batch->begin = next;
             batch->end = std::min(end, next + options.batch_items);
             next = batch->end;
-            return batch;
+            Batch* raw = batch.get();
+            const std::lock_guard lock(in_flight_mutex);
+            in_flight.emplace(raw->begin, std::move(batch));
+            return raw;
           }) &
-          tbb::make_filter<std::shared_ptr<Batch>, std::shared_ptr<Batch>>(
+          tbb::make_filter<Batch*, Batch*>(
               tbb::filter_mode::parallel,
-              [&](std::shared_ptr<Batch> batch) {
+              [&](Batch* batch) {
                 batch->items.reserve(batch->end - batch->begin);
                 for (std::uint64_t i = batch->begin; i < batch->end; ++i) {
                   batch->items.push_back(AnalyseItem(source.At(i), table, options.analysis));
                 }
                 return batch;
               }) &
-          tbb::make_filter<std::shared_ptr<Batch>, void>(
-              tbb::filter_mode::serial_in_order, [&](std::shared_ptr<Batch> batch) {
+          tbb::make_filter<Batch*, void>(
+              tbb::filter_mode::serial_in_order, [&](Batch* batch) {
                 const auto kept = deduplicator.Filter(std::move(batch->items), summary);
                 sink.WriteBatch(kept, batch->begin, batch->end);
                 if (options.progress) options.progress(batch->end - options.begin);
+                const std::lock_guard lock(in_flight_mutex);
+                in_flight.erase(batch->begin);
               }));
   return summary;
 }
