@@ -1,16 +1,13 @@
 // Leg POCs once per leg: the enumeration reuses them for every mechanism.
 #include "cli/leg_table.h"
 
-#include <optional>
 #include <set>
 
 #include <fmt/format.h>
-#include <oneapi/tbb/parallel_for.h>
 
 #include "engine/chain_notation.h"
 #include "engine/error.h"
 #include "engine/leg_closure.h"
-#include "engine/mechanism.h"
 
 namespace pocsynth::cli {
 
@@ -37,17 +34,10 @@ JobLegs BuildJobLegs(int max_joints, const std::vector<std::string>& extra_chain
     leg.leg_invariant = leg_invariant;
     job.generated.push_back(std::move(leg));
   }
-  const std::size_t n = job.generated.size();
-  job.table.specs.resize(n);
-  job.table.summaries.resize(n);
-  std::vector<std::optional<engine::Closure>> closures(n);
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    job.table.specs[i] = job.generated[i].spec;
-    job.table.summaries[i] = enumerate::SummariseLeg(job.generated[i].spec);
-    closures[i].emplace(engine::LegClauseClosure(job.generated[i].spec));
-  });
-  job.table.closures.reserve(n);
-  for (auto& closure : closures) job.table.closures.push_back(std::move(*closure));
+  std::vector<engine::LegSpec> specs;
+  specs.reserve(job.generated.size());
+  for (const auto& leg : job.generated) specs.push_back(leg.spec);
+  job.table = enumerate::LegTableOf(std::move(specs));
   return job;
 }
 

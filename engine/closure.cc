@@ -32,15 +32,20 @@ void Closure::BitTable::Reset(int nodes) {
 }
 
 Closure::Closure(std::vector<JointType> types, std::vector<std::string> names)
+    : Closure(std::move(types), std::move(names), {}) {}
+
+Closure::Closure(std::vector<JointType> types, std::vector<std::string> names,
+                 std::vector<int> leg_offsets)
     : types_(std::move(types)),
       names_(std::move(names)),
+      leg_offsets_(std::move(leg_offsets)),
       direction_(2 * static_cast<int>(types_.size())),
       line_(static_cast<int>(types_.size())),
       point_(static_cast<int>(types_.size())),
       plane_(static_cast<int>(types_.size())),
       in_point_(types_.size(), 0),
       in_plane_(types_.size(), 0) {
-  POCSYNTH_CHECK(types_.size() == names_.size());
+  POCSYNTH_CHECK(leg_offsets_.empty() ? types_.size() == names_.size() : names_.empty());
   RebuildTables();
 }
 
@@ -53,10 +58,7 @@ Closure Closure::DisjointUnion(const std::vector<const Closure*>& parts) {
     types.insert(types.end(), part->types_.begin(), part->types_.end());
   }
   // Names are formatted only for a message, not stored per joint.
-  const std::size_t n = types.size();
-  Closure out(std::move(types), std::vector<std::string>(n));
-  out.names_.clear();
-  out.leg_offsets_ = std::move(leg_offsets);
+  Closure out(std::move(types), {}, std::move(leg_offsets));
   const int total = out.size();
   int offset = 0;
   for (const Closure* part : parts) {

@@ -91,6 +91,11 @@ class Closure {
   std::vector<std::pair<int, int>> NotParallelPairs() const;
 
  private:
+  // Either `names` (one per joint) or, for DisjointUnion, the first joint of
+  // each part, the names then formatted on demand.
+  Closure(std::vector<JointType> types, std::vector<std::string> names,
+          std::vector<int> leg_offsets);
+
   /// What a Saturate call was triggered by; formatted only for a message.
   struct Stated {
     enum class Kind : std::uint8_t { kRelation, kNotParallel, kGenericPlanes, kArrangement } kind;

@@ -1,6 +1,10 @@
 // One candidate: closure, POC engine, numeric check; errors become outcomes.
 #include "enumerate/mechanism_analysis.h"
 
+#include <optional>
+
+#include <oneapi/tbb/parallel_for.h>
+
 #include "engine/engine_agreement.h"
 #include "engine/error.h"
 #include "engine/mechanism.h"
@@ -29,13 +33,27 @@ std::uint64_t ClosureSignature(const engine::Mechanism& mechanism) {
 }
 
 engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table) {
-  if (table.closures.size() != table.specs.size()) return engine::Mechanism(SpecOf(item, table));
   std::vector<const engine::Closure*> legs;
   for (int l = 0; l < item.leg_count; ++l) legs.push_back(&table.closures[item.legs[l]]);
   return engine::Mechanism(SpecOf(item, table), legs);
 }
 
 }  // namespace
+
+LegTable LegTableOf(std::vector<engine::LegSpec> specs) {
+  LegTable table;
+  const std::size_t n = specs.size();
+  table.summaries.resize(n);
+  std::vector<std::optional<engine::Closure>> closures(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    table.summaries[i] = SummariseLeg(specs[i]);
+    closures[i].emplace(engine::LegClauseClosure(specs[i]));
+  });
+  table.closures.reserve(n);
+  for (auto& closure : closures) table.closures.push_back(std::move(*closure));
+  table.specs = std::move(specs);
+  return table;
+}
 
 engine::MechanismSpec SpecOf(const WorkItem& item, const LegTable& table) {
   engine::MechanismSpec spec;

@@ -21,9 +21,13 @@ struct LegTable {
   std::vector<engine::LegSpec> specs;
   std::vector<LegSummary> summaries;
   /// engine::LegClauseClosure of each spec, so that a mechanism closes only
-  /// its arrangements; may be empty (every leg is then closed per item).
+  /// its arrangements.
   std::vector<engine::Closure> closures;
 };
+
+/// The table of `specs`: summaries and clause closures, once per leg (in
+/// parallel). Throws InvalidMechanism for a leg whose clauses contradict.
+LegTable LegTableOf(std::vector<engine::LegSpec> specs);
 
 struct AnalysisOptions {
   /// Run the numeric check on every mobile mechanism (DOF > 0) ...

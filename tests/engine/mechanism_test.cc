@@ -144,7 +144,7 @@ TEST_F(MechanismConstruction, PresetsStatedAtOnceEqualTheirMatrixStatedCellByCel
 
 TEST(Mechanism, ArrangementContradictionNamesTheArrangement) {
   MechanismSpec spec;
-  const LegSpec leg{{JointType::kRevolute, JointType::kPrismatic}, {}};
+  const LegSpec leg{{JointType::kRevolute, JointType::kPrismatic}, {}, "leg"};
   spec.legs.assign(3, leg);
   spec.platform.preset = ArrangementPreset::kConcurrent;  // last joints are P
   try {

@@ -16,13 +16,9 @@ namespace pocsynth::enumerate {
 namespace {
 
 LegTable TableOf(const std::vector<std::string>& chains) {
-  LegTable table;
-  for (const auto& chain : chains) {
-    engine::LegSpec spec = engine::ParseChain(chain, "leg");
-    table.summaries.push_back(SummariseLeg(spec));
-    table.specs.push_back(std::move(spec));
-  }
-  return table;
+  std::vector<engine::LegSpec> specs;
+  for (const auto& chain : chains) specs.push_back(engine::ParseChain(chain, "leg"));
+  return LegTableOf(std::move(specs));
 }
 
 struct Row {
