@@ -22,10 +22,61 @@ std::string DirectionsText(const std::vector<std::string>& refs) {
 std::string PlatformPocText(const PocResult& poc) {
   std::string text = poc.label;
   if (poc.t == 0 && poc.r == 0) return text + " (immobile platform)";
+  if (poc.mobility.mobility_class != engine::MobilityClass::kRegular) {
+    return text + " (directions of the finite motion not named)";
+  }
   std::vector<std::string> parts;
   if (poc.t > 0) parts.push_back(fmt::format("t || {}", DirectionsText(poc.translations.refs)));
   if (poc.r > 0) parts.push_back(fmt::format("r || {}", DirectionsText(poc.rotations.refs)));
   return fmt::format("{}: {}", text, fmt::join(parts, "; "));
+}
+
+nlohmann::json MobilityJson(const engine::FiniteMobility& mobility) {
+  nlohmann::json out = {{"class", engine::MobilityClassName(mobility.mobility_class)},
+                        {"instantaneous",
+                         {{"dof", mobility.instantaneous_dof},
+                          {"t", mobility.instantaneous_t},
+                          {"r", mobility.instantaneous_r},
+                          {"label", engine::MotionLabel(mobility.instantaneous_t,
+                                                        mobility.instantaneous_r)}}},
+                        {"internal_dof", mobility.internal_dof},
+                        {"pure", mobility.pure},
+                        {"method", engine::FiniteMethodName(mobility.method)},
+                        {"decided", mobility.decided},
+                        {"keeps_relations", mobility.keeps_relations}};
+  if (!mobility.detail.empty()) out["detail"] = mobility.detail;
+  return out;
+}
+
+// "DOF 0 (rigid); shaky: 3 instantaneous DOF, 1T2R, at this configuration
+// only": the finite figure first, the first-order one beside it when the
+// configuration is not regular.
+std::string DofText(const PocResult& poc) {
+  const engine::FiniteMobility& m = poc.mobility;
+  std::string text = fmt::format("{}", poc.dof);
+  if (poc.dof == 0) text += " (rigid)";
+  if (m.mobility_class != engine::MobilityClass::kRegular) {
+    text += fmt::format("; {}: {} instantaneous DOF, {}, {}",
+                        engine::MobilityClassName(m.mobility_class), m.instantaneous_dof,
+                        engine::MotionLabel(m.instantaneous_t, m.instantaneous_r),
+                        m.mobility_class == engine::MobilityClass::kShaky
+                            ? "at this configuration only (infinitesimal motion)"
+                            : "at this singular configuration only");
+  }
+  return text;
+}
+
+std::string MotionText(const PocResult& poc) {
+  const engine::FiniteMobility& m = poc.mobility;
+  if (poc.dof == 0) return "";
+  std::vector<std::string> parts;
+  parts.push_back(m.pure ? "pure (a displacement subgroup)"
+                         : "not pure (coupled, parasitic motions)");
+  if (m.internal_dof > 0) {
+    parts.push_back(fmt::format("{} internal DOF (leg motions with the platform still)",
+                                m.internal_dof));
+  }
+  return fmt::format("Motion: {}\n", fmt::join(parts, "; "));
 }
 
 }  // namespace
@@ -71,13 +122,16 @@ nlohmann::json ReportJson(const Mechanism& mechanism, const PocResult& poc,
   }
   out["overconstraints"] = poc.overconstraints;
   out["status"] = engine::PocStatusName(poc.status);
+  out["mobility"] = MobilityJson(poc.mobility);
   if (numeric != nullptr) {
     out["numeric"] = {{"dof", numeric->dof},
+                      {"mobility", MobilityJson(numeric->finite)},
                       {"t", numeric->t},
                       {"r", numeric->r},
                       {"label", numeric->label},
                       {"full_cycle", numeric->full_cycle},
                       {"agrees", engine::EnginesAgree(poc, *numeric)},
+                      {"compared", engine::EnginesComparable(poc, *numeric)},
                       {"status", engine::NumericStatusName(numeric->status)},
                       {"loops", numeric->loops},
                       {"seed", numeric->seed}};
@@ -90,8 +144,13 @@ std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
                        const engine::NumericResult* numeric) {
   std::string text;
   if (!mechanism.spec().name.empty()) text += fmt::format("{}\n", mechanism.spec().name);
-  text += fmt::format("DOF: {}\n", poc.dof);
+  text += fmt::format("DOF: {}\n", DofText(poc));
   text += fmt::format("POC: {}\n", PlatformPocText(poc));
+  text += MotionText(poc);
+  if (!poc.mobility.decided) {
+    text += fmt::format("Finite mobility undecided ({}): the figures are first-order\n",
+                        poc.mobility.detail);
+  }
   for (int l = 0; l < mechanism.leg_count(); ++l) {
     const engine::Closure leg = engine::CloseLeg(mechanism.spec().legs[l]);
     const engine::LegPoc& leg_poc = poc.legs[l];
@@ -103,19 +162,28 @@ std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
     text += fmt::format("  loop {}: xi = {} (xi_t = {}, xi_r = {})\n", j + 1, poc.loops[j].xi(),
                         poc.loops[j].xi_t, poc.loops[j].xi_r);
   }
-  text += fmt::format("Overconstraints: {}\n", poc.overconstraints);
+  text += fmt::format("Overconstraints: {} (first order: 6 per loop less its xi)\n",
+                      poc.overconstraints);
   if (poc.status != engine::PocStatus::kDecided) {
     text += fmt::format("Status: {} (the rules could not decide this result)\n",
                         engine::PocStatusName(poc.status));
   }
   if (numeric != nullptr) {
-    text += fmt::format("Numeric check: DOF {}, {} ({}, {}){}\n", numeric->dof, numeric->label,
+    text += fmt::format("Numeric check: DOF {}, {}, {} ({}, {}){}\n", numeric->dof,
+                        numeric->label,
+                        engine::MobilityClassName(numeric->finite.mobility_class),
                         numeric->full_cycle ? "full-cycle" : "not full-cycle",
                         engine::NumericStatusName(numeric->status),
                         numeric->detail.empty() ? "" : ": " + numeric->detail);
     if (numeric->status == engine::NumericStatus::kNoGeometry ||
-        numeric->status == engine::NumericStatus::kAmbiguousRank) {
+        numeric->status == engine::NumericStatus::kAmbiguousRank ||
+        poc.status == engine::PocStatus::kUndecidedGeometry) {
       text += "Engines not compared: the relations do not fix a generic geometry.\n";
+    } else if (!poc.mobility.decided || !numeric->finite.decided) {
+      text += "Engines not compared: a finite mobility is undecided.\n";
+    } else if (!poc.mobility.keeps_relations || !numeric->finite.keeps_relations) {
+      text += "Engines not compared: the finite motion breaks a declared relation (the "
+              "mechanism leaves the topology its relations describe).\n";
     } else if (engine::EnginesAgree(poc, *numeric)) {
       text += "Engines agree.\n";
     } else {

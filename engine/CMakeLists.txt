@@ -14,6 +14,9 @@ add_library(pocsynth_engine
   mobility.cc
   twist_space.cc
   geometric_realisation.cc
+  loop_kinematics.cc
+  second_order.cc
+  finite_mobility.cc
   screw_check.cc
 )
 target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -119,8 +119,16 @@ PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed, bool name_d
   result.t = translations.dim();
   result.r = rotations.dim();
   if (result.dof == 0) result.t = result.r = 0;
+  // The finite motion, from the rules' first-order result on the same
+  // realisation (design.md section 7).
+  result.mobility = FiniteMobilityOfPoc(mechanism, geometry, result.dof, result.t, result.r,
+                                        result.overconstraints, platform.basis());
+  const bool regular = result.mobility.mobility_class == MobilityClass::kRegular;
+  result.dof = result.mobility.dof;
+  result.t = result.mobility.t;
+  result.r = result.mobility.r;
   result.label = MotionLabel(result.t, result.r);
-  if (name_directions && result.t + result.r > 0) {
+  if (name_directions && regular && result.t + result.r > 0) {
     result.translations = NameDirections(translations, mechanism, directions);
     result.rotations = NameDirections(rotations, mechanism, directions);
   }

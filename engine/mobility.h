@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/finite_mobility.h"
 #include "engine/leg_poc.h"
 #include "engine/mechanism.h"
 #include "engine/subspace.h"
@@ -40,7 +41,10 @@ struct OutputDirections {
 };
 
 struct PocResult {
-  int dof = 0;  ///< eq. (5), never below 0
+  /// The finite result (design.md section 7): eq. (5) and the platform POC
+  /// where the reference configuration is regular, otherwise the local
+  /// dimension and motion of `mobility`. Never below 0.
+  int dof = 0;
   int t = 0;
   int r = 0;
   std::string label;
@@ -50,6 +54,11 @@ struct PocResult {
   std::vector<LoopResult> loops;
   int overconstraints = 0;  ///< sum over loops of 6 - xi_Lj
   PocStatus status = PocStatus::kDecided;
+  /// Finite mobility on the rules' realisation; its instantaneous_* figures
+  /// are eq. (5) and the intersection of the legs' POC sets (first order),
+  /// as are `loops` and `overconstraints`. The directions above are named
+  /// only where the two agree (a regular configuration).
+  FiniteMobility mobility;
 };
 
 /// Seed of the generic direction realisation used by the rules.

@@ -12,42 +12,26 @@
 #include <fmt/format.h>
 
 #include "engine/check.h"
+#include "engine/loop_kinematics.h"
+#include "engine/second_order.h"
 #include "engine/topology.h"
 
 namespace pocsynth::engine {
 
 namespace {
 
-using Twist = Eigen::Matrix<double, 6, 1>;
-// At most 6 legs of at most 6 joints (Mechanism enforces both), so every
-// matrix has a small fixed upper size and lives on the stack.
-constexpr int kMaxJoints = 36;
-constexpr int kMaxClosureRows = 30;
-using LegMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
-using WideMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>;
-using ClosureMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxClosureRows, kMaxJoints>;
-using KernelMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints>;
-using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
-using ResidualVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxClosureRows, 1>;
+using WideMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxMechanismJoints>;
+using KernelMatrix = JointMatrix;
 using BasisMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
-using ResidualBasis =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxClosureRows, kMaxClosureRows>;
+using LegMatrix = LegTwists;
 
-// Newton iterations per pose before the projection counts as failed; the
-// iteration converges quadratically from a step of ~0.1, in 3-5 iterations.
-constexpr int kNewtonIterations = 30;
+// Newton iterations per pose of the walk before the projection counts as
+// failed: the walk steps along kernel directions of a regular motion, where
+// the iteration converges quadratically in 3-5 iterations.
+constexpr int kWalkNewtonIterations = 30;
 // Step retries (halving the step, new direction) before the walk fails:
 // down to 1/32 of the step.
 constexpr int kStepRetries = 6;
-// Relative cut of the least-squares Newton step: design.md lesson (b), the
-// closure Jacobian of a mobile mechanism is rank-deficient by construction.
-constexpr double kNewtonCut = 1e-9;
-// Part of the second-order closure equation outside the Jacobian's range
-// above which a unit kernel direction is blocked: the velocity products are
-// O(1) at unit scale and a blocked random direction leaves O(0.1); round-off
-// leaves ~1e-14.
-constexpr double kSecondOrderTolerance = 1e-8;
 // Largest Newton correction, relative to the predictor step, accepted in the
 // walk: a finite motion needs O(step) relative corrections (~0.05 at the
 // default step); the projection of an instantaneous one returns to the start
@@ -55,82 +39,6 @@ constexpr double kSecondOrderTolerance = 1e-8;
 constexpr double kMaxCorrection = 0.5;
 constexpr const char* kNoFiniteMotion =
     "the closure kernel does not extend to a finite motion (the mobility is instantaneous)";
-
-// ---------------------------------------------------------------- SE(3)
-
-struct Pose {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-};
-
-Pose operator*(const Pose& a, const Pose& b) {
-  return {a.rotation * b.rotation, a.rotation * b.translation + a.translation};
-}
-
-Pose Inverse(const Pose& a) {
-  const Eigen::Matrix3d rt = a.rotation.transpose();
-  return {rt, -(rt * a.translation)};
-}
-
-Eigen::Matrix3d Hat(const Eigen::Vector3d& w) {
-  Eigen::Matrix3d m;
-  m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-  return m;
-}
-
-// Below this angle (rad) the Jacobians of SO(3) use their Taylor series to
-// second order; the first omitted term is ~theta^3 / 24 < 1e-13 and, where
-// the closed forms would cancel, the series is the more accurate.
-constexpr double kSeriesAngle = 1e-4;
-
-// Left Jacobian of SO(3): exp([phi; rho]) has translation V(phi) rho.
-// Half-angle forms avoid the cancellation in 1 - cos(theta).
-Eigen::Matrix3d LeftJacobian(const Eigen::Vector3d& phi) {
-  const double theta = phi.norm();
-  const Eigen::Matrix3d w = Hat(phi);
-  if (theta < kSeriesAngle) return Eigen::Matrix3d::Identity() + 0.5 * w + (1.0 / 6.0) * w * w;
-  const double t2 = theta * theta;
-  const double half_sine = std::sin(0.5 * theta);
-  return Eigen::Matrix3d::Identity() + (2.0 * half_sine * half_sine / t2) * w +
-         ((theta - std::sin(theta)) / (t2 * theta)) * w * w;
-}
-
-Eigen::Matrix3d InverseLeftJacobian(const Eigen::Vector3d& phi) {
-  const double theta = phi.norm();
-  const Eigen::Matrix3d w = Hat(phi);
-  if (theta < kSeriesAngle) return Eigen::Matrix3d::Identity() - 0.5 * w + (1.0 / 12.0) * w * w;
-  const double half = 0.5 * theta;
-  const double c = (1.0 - half * std::cos(half) / std::sin(half)) / (theta * theta);
-  return Eigen::Matrix3d::Identity() - 0.5 * w + c * w * w;
-}
-
-// exp of the twist xi (angular on top) times q.
-Pose Exp(const Twist& xi, double q) {
-  const Eigen::Vector3d phi = xi.head<3>() * q;
-  const Eigen::Vector3d rho = xi.tail<3>() * q;
-  Pose pose;
-  const double theta = phi.norm();
-  if (theta > 0.0) pose.rotation = Eigen::AngleAxisd(theta, phi / theta).toRotationMatrix();
-  pose.translation = LeftJacobian(phi) * rho;
-  return pose;
-}
-
-Twist Log(const Pose& pose) {
-  const Eigen::AngleAxisd angle_axis(pose.rotation);
-  const Eigen::Vector3d phi = angle_axis.angle() * angle_axis.axis();
-  Twist xi;
-  xi.head<3>() = phi;
-  xi.tail<3>() = InverseLeftJacobian(phi) * pose.translation;
-  return xi;
-}
-
-// Adjoint: the twist moved by the rigid motion.
-Twist Moved(const Pose& pose, const Twist& xi) {
-  Twist out;
-  out.head<3>() = pose.rotation * xi.head<3>();
-  out.tail<3>() = pose.rotation * xi.tail<3>() + pose.translation.cross(out.head<3>());
-  return out;
-}
 
 // ---------------------------------------------------------------- ranks
 
@@ -175,20 +83,6 @@ struct PoseAnalysis {
   double min_gap = std::numeric_limits<double>::infinity();
   std::string ambiguous;
 };
-
-ClosureMatrix ClosureJacobian(const std::vector<LegMatrix>& legs, int total) {
-  const int k = static_cast<int>(legs.size());
-  ClosureMatrix jacobian = ClosureMatrix::Zero(6 * (k - 1), total);
-  const int f1 = static_cast<int>(legs[0].cols());
-  int column = f1;
-  for (int leg = 1; leg < k; ++leg) {
-    const int f = static_cast<int>(legs[leg].cols());
-    jacobian.block(6 * (leg - 1), 0, 6, f1) = legs[0];
-    jacobian.block(6 * (leg - 1), column, 6, f) = -legs[leg];
-    column += f;
-  }
-  return jacobian;
-}
 
 // Orthonormal basis of the column space of m, rank decided by `ranker`.
 BasisMatrix ColumnBasis(const WideMatrix& m, Ranker& ranker, const char* what) {
@@ -271,133 +165,9 @@ PoseAnalysis AnalysePose(const std::vector<LegMatrix>& legs, bool with_loops,
 
 // ---------------------------------------------------------------- walk
 
-struct Kinematics {
-  std::vector<LegMatrix> twists;  // current joint twists per leg
-  std::vector<Pose> platform;     // g_l(q_l)
-  std::vector<Pose> prefix;       // per global joint: product of the joints before it
-};
-
-class Legs {
- public:
-  Legs(const Mechanism& mechanism, const Realisation& realisation) : mechanism_(mechanism) {
-    for (int leg = 0; leg < mechanism.leg_count(); ++leg) {
-      LegMatrix j(6, mechanism.joint_count(leg));
-      for (int i = 0; i < mechanism.joint_count(leg); ++i) {
-        const int g = mechanism.Global(leg, i);
-        j.col(i) = JointTwist(mechanism.closure().type(g), realisation.axes[g]);
-      }
-      home_.push_back(j);
-    }
-  }
-  const std::vector<LegMatrix>& home() const { return home_; }
-  int total() const { return mechanism_.total_joints(); }
-
-  // Product of exponentials per leg; the current twist of joint i is the home
-  // twist moved by the joints before it.
-  void Evaluate(const JointVector& q, Kinematics& out) const {
-    out.twists.resize(home_.size());
-    out.platform.resize(home_.size());
-    out.prefix.resize(total());
-    for (std::size_t leg = 0; leg < home_.size(); ++leg) {
-      const int l = static_cast<int>(leg);
-      Pose g;
-      out.twists[leg].resize(6, home_[leg].cols());
-      for (int i = 0; i < home_[leg].cols(); ++i) {
-        const int index = mechanism_.Global(l, i);
-        out.prefix[index] = g;
-        out.twists[leg].col(i) = Moved(g, home_[leg].col(i));
-        g = g * Exp(home_[leg].col(i), q(index));
-      }
-      out.platform[leg] = g;
-    }
-  }
-
-  // Loop closure g_1(q_1) = g_k(q_k) as log(g_1 g_k^-1), k = 2..legs.
-  static ResidualVector Residual(const Kinematics& kinematics) {
-    const int k = static_cast<int>(kinematics.platform.size());
-    ResidualVector e(6 * (k - 1));
-    for (int leg = 1; leg < k; ++leg) {
-      e.segment<6>(6 * (leg - 1)) =
-          Log(kinematics.platform[0] * Inverse(kinematics.platform[leg]));
-    }
-    return e;
-  }
-
- private:
-  const Mechanism& mechanism_;
-  std::vector<LegMatrix> home_;
-};
-
-// Newton projection onto the closure: to first order the loop error moves
-// by J_1 dq_1 - J_k dq_k, i.e. the closure Jacobian of the current twists.
-bool Project(const Legs& legs, JointVector& q, Kinematics& kinematics) {
-  legs.Evaluate(q, kinematics);
-  if (kinematics.platform.size() == 1) return true;
-  for (int iteration = 0; iteration < kNewtonIterations; ++iteration) {
-    const ResidualVector e = Legs::Residual(kinematics);
-    const double norm = e.norm();
-    if (norm < kClosureTolerance) return true;
-    if (!(norm < 1.0)) return false;  // diverging, or not a number
-    const ClosureMatrix jacobian = ClosureJacobian(kinematics.twists, legs.total());
-    // A rank-revealing QR with the same relative cut gives the minimum-norm
-    // step on the retained rank, like a truncated SVD, at a fraction of the
-    // cost; ranks that decide a result still come from the SVD (AnalysePose).
-    Eigen::CompleteOrthogonalDecomposition<ClosureMatrix> decomposition;
-    decomposition.setThreshold(kNewtonCut);
-    decomposition.compute(jacobian);
-    q -= decomposition.solve(e);
-    legs.Evaluate(q, kinematics);
-  }
-  return Legs::Residual(kinematics).norm() < kClosureTolerance;
-}
-
-std::vector<Axis> MovedAxes(const Realisation& realisation, const Kinematics& kinematics) {
-  std::vector<Axis> axes = realisation.axes;
-  for (std::size_t j = 0; j < axes.size(); ++j) {
-    const Pose& g = kinematics.prefix[j];
-    axes[j].direction = g.rotation * axes[j].direction;
-    axes[j].point = g.rotation * axes[j].point + g.translation;
-  }
-  return axes;
-}
-
-// Lie bracket of two twists (angular on top).
-Twist Bracket(const Twist& a, const Twist& b) {
-  Twist out;
-  out.head<3>() = a.head<3>().cross(b.head<3>());
-  out.tail<3>() = a.head<3>().cross(b.tail<3>()) - b.head<3>().cross(a.tail<3>());
-  return out;
-}
-
-// Second-order test of a closure-kernel direction qd: differentiating
-// J_1 qd_1 = J_k qd_k gives K qdd = -(b_1 - b_k) with the velocity product
-// b_l = sum_{i<j} qd_i qd_j [xi_i, xi_j] of leg l's current twists; a
-// direction that a finite motion follows leaves that right-hand side in the
-// range of K. Returns the part outside it, for a unit qd.
-double SecondOrderResidual(const std::vector<LegMatrix>& twists, const ResidualBasis& left_null,
-                           const JointVector& qd) {
-  const int k = static_cast<int>(twists.size());
-  if (k == 1 || left_null.cols() == 0) return 0.0;
-  std::vector<Twist> b(k, Twist::Zero());
-  int offset = 0;
-  for (int leg = 0; leg < k; ++leg) {
-    const int f = static_cast<int>(twists[leg].cols());
-    for (int i = 0; i < f; ++i) {
-      for (int j = i + 1; j < f; ++j) {
-        b[leg] += (qd(offset + i) * qd(offset + j)) *
-                  Bracket(twists[leg].col(i), twists[leg].col(j));
-      }
-    }
-    offset += f;
-  }
-  ResidualVector rhs(6 * (k - 1));
-  for (int leg = 1; leg < k; ++leg) rhs.segment<6>(6 * (leg - 1)) = b[0] - b[leg];
-  return (left_null.transpose() * rhs).norm();
-}
-
 // Walks from the reference pose; fills full_cycle, poses_walked, detail and
 // possibly status.
-void Walk(const Mechanism& mechanism, const Realisation& realisation, const Legs& legs,
+void Walk(const Mechanism& mechanism, const LoopKinematics& legs,
           const PoseAnalysis& reference, const NumericOptions& options, NumericResult& result) {
   std::mt19937_64 rng(DeriveSeed(options.seed, 0x3a1c));
   std::normal_distribution<double> normal;
@@ -405,7 +175,7 @@ void Walk(const Mechanism& mechanism, const Realisation& realisation, const Legs
   KernelMatrix kernel = reference.kernel;
   ResidualBasis left_null = reference.left_null;
   std::vector<LegMatrix> twists = legs.home();
-  Kinematics kinematics;
+  LoopState kinematics;
   auto not_full_cycle = [&result](int pose, const std::string& why) {
     result.full_cycle = false;
     result.detail = fmt::format("walk pose {}: {}", pose, why);
@@ -433,7 +203,7 @@ void Walk(const Mechanism& mechanism, const Realisation& realisation, const Legs
       }
       direction *= step / direction.cwiseAbs().maxCoeff();
       trial = q + direction;
-      if (!Project(legs, trial, kinematics)) {
+      if (!legs.Project(trial, kinematics, kWalkNewtonIterations)) {
         failure = "Newton projection onto the loop closure did not converge";
         continue;
       }
@@ -454,7 +224,7 @@ void Walk(const Mechanism& mechanism, const Realisation& realisation, const Legs
       // design.md lesson (a): a relation may be lost, by the motion itself or
       // because the walk left the declared operation mode.
       const std::string broken = FindViolatedRelation(
-          mechanism.closure(), MovedAxes(realisation, kinematics), kWalkRelationTolerance);
+          mechanism.closure(), legs.MovedAxes(kinematics), kWalkRelationTolerance);
       if (!broken.empty()) {
         not_full_cycle(pose, fmt::format("{} after the motion (a declared relation is not kept, "
                                          "or the walk left the declared operation mode)",
@@ -519,23 +289,13 @@ RankDecision DecideRank(const Eigen::Ref<const Eigen::VectorXd>& singular_values
   return decision;
 }
 
-Eigen::Matrix<double, 6, 1> JointTwist(JointType type, const Axis& axis) {
-  Twist xi;
-  if (type == JointType::kRevolute) {
-    xi << axis.direction, axis.point.cross(axis.direction);
-  } else {
-    xi << Eigen::Vector3d::Zero(), axis.direction;
-  }
-  return xi;
-}
-
 NumericResult CheckRealisation(const Mechanism& mechanism, const Realisation& realisation,
                                const NumericOptions& options) {
   POCSYNTH_CHECK(static_cast<int>(realisation.axes.size()) == mechanism.total_joints());
   NumericResult result;
   result.seed = realisation.seed;
   result.attempts = 1;
-  const Legs legs(mechanism, realisation);
+  const LoopKinematics legs(mechanism, realisation);
   const PoseAnalysis reference = AnalysePose(legs.home(), /*with_loops=*/true, options);
   result.dof = reference.dof;
   result.t = reference.t;
@@ -556,12 +316,35 @@ NumericResult CheckRealisation(const Mechanism& mechanism, const Realisation& re
     result.detail = reference.ambiguous;
     return result;
   }
+  // The finite result, by the local dimension test on this realisation
+  // (design.md section 7): independent of the POC route's second-order
+  // shortcut.
+  FiniteOptions finite_options;
+  finite_options.seed = DeriveSeed(options.seed, 0x10ca1);
+  finite_options.second_order_shortcut = false;
+  result.finite = AnalyseFiniteMobility(mechanism, realisation, finite_options);
+  result.dof = result.finite.dof;
+  result.t = result.finite.t;
+  result.r = result.finite.r;
+  result.label = MotionLabel(result.t, result.r);
+  if (!result.finite.decided) {
+    result.status = NumericStatus::kWalkFailed;
+    result.detail = result.finite.detail;
+    return result;
+  }
   if (!options.full_cycle) return result;
-  if (reference.dof == 0) {
+  if (result.dof == 0) {
     result.full_cycle = true;  // no motion to follow
     return result;
   }
-  Walk(mechanism, realisation, legs, reference, options, result);
+  if (result.finite.mobility_class != MobilityClass::kRegular) {
+    // The kernel directions at q0 are not the motion's: the local dimension
+    // test's samples followed it instead.
+    result.full_cycle = result.finite.keeps_relations;
+    if (!result.full_cycle) result.detail = result.finite.detail;
+    return result;
+  }
+  Walk(mechanism, legs, reference, options, result);
   return result;
 }
 

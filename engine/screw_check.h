@@ -10,7 +10,9 @@
 
 #include <Eigen/Core>
 
+#include "engine/finite_mobility.h"
 #include "engine/geometric_realisation.h"
+#include "engine/loop_kinematics.h"
 #include "engine/mechanism.h"
 
 namespace pocsynth::engine {
@@ -24,9 +26,6 @@ inline constexpr double kRankTolerance = 1e-9;
 /// singular value; design.md lesson (c): reference mechanisms show gaps
 /// above 1e13, a gap below 1e4 means the pose is too close to a special one.
 inline constexpr double kMinRankGap = 1e4;
-/// Closure residual (norm of the stacked loop errors, se(3) logarithms at
-/// unit scale) at which the Newton projection of the walk has converged.
-inline constexpr double kClosureTolerance = 1e-12;
 /// Residual below which a declared relation still holds after the walk: the
 /// moved axes carry the closure residual (1e-12) amplified by a few joint
 /// compositions; a lost relation shows an error of the order of the step
@@ -72,24 +71,32 @@ struct NumericOptions {
 
 struct NumericResult {
   NumericStatus status = NumericStatus::kOk;
-  /// F = sum f - rank of the closure Jacobian (eq. 5 in linear-algebra form).
+  /// The finite result of this route (design.md section 7): the local
+  /// dimension of the configuration space at the reference pose (the local
+  /// dimension test, never the second-order shortcut) and the platform's
+  /// motion over it. `finite` holds the class and the first-order figures:
+  /// F = sum f - rank of the closure Jacobian (eq. 5 in linear-algebra form)
+  /// and S = intersection of the legs' twist spaces, r = rank of its angular
+  /// part, t = dim S - r.
   int dof = 0;
-  /// Platform twist space S = intersection of the legs' twist spaces:
-  /// r = rank of its angular part, t = dim S - r.
   int t = 0;
   int r = 0;
   std::string label;           ///< MotionLabel(t, r)
+  FiniteMobility finite;
   std::vector<int> leg_ranks;  ///< rank of each leg's twist matrix
   /// xi_Lj, j = 1..k-1 (eq. 6): xi_L1 = dim(col J1 + col J2),
   /// xi_Lj = dim(S_(1..j) + col J_(j+1)); sum f - sum xi = dof.
   std::vector<int> loops;
-  /// The mobility is that of a finite motion: at every pose of the walk
+  /// The mobility is that of a finite motion. Where the reference pose is
+  /// regular: at every pose of the walk
   /// (walk_poses steps along random closure-kernel directions, each Newton-
   /// projected onto the loop closure) the kernel direction taken was not
   /// blocked at second order, the projection kept a finite displacement,
   /// every relation of the closure still held (kWalkRelationTolerance), and
-  /// DOF, t and r were those of the reference pose. Trivially true when dof
-  /// is 0; false with the reason in `detail` otherwise.
+  /// DOF, t and r were those of the reference pose. Elsewhere: the local
+  /// dimension test decided and its sampled motion kept every declared
+  /// relation. Trivially true when dof is 0; false with the reason in
+  /// `detail` otherwise.
   bool full_cycle = false;
   int poses_walked = 0;
   /// Smallest singular-value gap among the reference-pose rank decisions.
@@ -125,9 +132,5 @@ struct RankDecision {
 /// Keeps singular values above tolerance * max(s_0, scale).
 RankDecision DecideRank(const Eigen::Ref<const Eigen::VectorXd>& singular_values, double scale,
                         double tolerance = kRankTolerance, double min_gap = kMinRankGap);
-
-/// Plücker twist of a joint axis, angular part on top: R = [u; p x u],
-/// P = [0; u].
-Eigen::Matrix<double, 6, 1> JointTwist(JointType type, const Axis& axis);
 
 }  // namespace pocsynth::engine

@@ -120,7 +120,7 @@ TEST(AnalyzeVerify, HumanReportSaysTheEnginesAgree) {
       "analyze --leg " + testing::ShellQuote("R*R*R") +
       " --legs 3 --base concurrent --platform concurrent --verify");
   ASSERT_EQ(result.status, 0) << result.err;
-  EXPECT_NE(result.out.find("Numeric check: DOF 3, 3R (full-cycle"), std::string::npos)
+  EXPECT_NE(result.out.find("Numeric check: DOF 3, 3R, regular (full-cycle"), std::string::npos)
       << result.out;
   EXPECT_NE(result.out.find("Engines agree."), std::string::npos) << result.out;
 }

@@ -14,6 +14,7 @@
 #include "engine/error.h"
 #include "engine/mechanism.h"
 #include "engine/mechanism_json.h"
+#include "engine/engine_agreement.h"
 #include "engine/mobility.h"
 #include "engine/screw_check.h"
 
@@ -86,8 +87,9 @@ std::vector<Sample> RandomMechanisms(int count, std::uint64_t seed) {
 
 TEST(EngineAgreement, PocAndNumericAgreeOnRandomMechanisms) {
   const auto samples = RandomMechanisms(kMechanisms, 20261212);
-  int agree = 0, compared = 0, undecided = 0, no_geometry = 0;
+  int agree = 0, compared = 0, undecided = 0, no_geometry = 0, mode_left = 0;
   std::map<std::string, int> by_label;
+  std::map<std::string, int> by_class;  // "POC route class/numeric route class"
   std::vector<std::string> disagreements;
   NumericOptions options;
   options.full_cycle = false;  // agreement is about the generic pose
@@ -104,8 +106,19 @@ TEST(EngineAgreement, PocAndNumericAgreeOnRandomMechanisms) {
       continue;
     }
     ASSERT_EQ(numeric.status, NumericStatus::kOk) << sample.text << ": " << numeric.detail;
+    ++by_class[fmt::format("{}/{}", MobilityClassName(poc.mobility.mobility_class),
+                           MobilityClassName(numeric.finite.mobility_class))];
+    if (!EnginesComparable(poc, numeric)) {
+      // A sampled finite motion broke a declared relation: it is not the
+      // motion of the declared topology, and the routes may sample others.
+      EXPECT_TRUE(!KeepsRelations(poc.mobility) || !KeepsRelations(numeric.finite))
+          << sample.text;
+      ++mode_left;
+      continue;
+    }
     ++compared;
     ++by_label[poc.label];
+    // Finite with finite (design.md section 7).
     if (poc.dof == numeric.dof && poc.t == numeric.t && poc.r == numeric.r) {
       ++agree;
     } else {
@@ -120,6 +133,11 @@ TEST(EngineAgreement, PocAndNumericAgreeOnRandomMechanisms) {
               "degenerate-leg; labels:%s\n",
               agree, compared, 100.0 * agree / std::max(compared, 1), no_geometry, undecided,
               labels.c_str());
+  std::string classes;
+  for (const auto& [name, n] : by_class) classes += fmt::format(" {}:{}", name, n);
+  std::printf("finite mobility classes (POC/numeric):%s; %d not compared (a sampled motion broke "
+              "a declared relation)\n",
+              classes.c_str(), mode_left);
   for (const auto& d : disagreements) std::printf("  disagreement: %s\n", d.c_str());
   EXPECT_TRUE(disagreements.empty());
   EXPECT_GE(compared, kMechanisms * 9 / 10);
@@ -150,6 +168,7 @@ TEST(EngineAgreement, InvariantUnderLegOrderSeedAndBaseFrame) {
     options.random_base_frame = true;
     const NumericResult moved = CheckNumerically(m, options);
     ASSERT_EQ(moved.status, NumericStatus::kOk) << sample.text;
+    if (!EnginesComparable(poc, moved)) continue;  // a motion left the declared relations
     EXPECT_EQ(moved.dof, poc.dof) << sample.text;
     EXPECT_EQ(moved.label, poc.label) << sample.text;
   }

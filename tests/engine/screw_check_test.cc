@@ -351,20 +351,23 @@ TEST(screw_check, RelationLostInsideAMechanismIsNotFullCycle) {
   EXPECT_FALSE(result.full_cycle);
 }
 
-TEST(screw_check, InstantaneousMobilityIsNotFullCycle) {
+TEST(screw_check, InstantaneousMobilityIsRigidAndShaky) {
   // Two R#R legs with base and platform coplanar: four revolute axes in one
   // plane, a spatial 4R loop at a singular pose. Lines in a plane span a
   // 3-dimensional twist space, so the closure Jacobian shows DOF 4 - 3 = 1,
-  // but a spatial 4R of this kind has no finite motion.
+  // but a spatial 4R of this kind has no finite motion: the finite result is
+  // rigid, the first-order one a shaky 1 DOF.
   const Mechanism m(FromChains({"R#R", "R#R"}, "coplanar", "coplanar"));
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     NumericOptions options;
     options.seed = seed;
     const NumericResult result = CheckNumerically(m, options);
     ASSERT_EQ(result.status, NumericStatus::kOk) << result.detail;
-    EXPECT_EQ(result.dof, 1);
-    EXPECT_FALSE(result.full_cycle);
-    EXPECT_NE(result.detail.find("second order"), std::string::npos) << result.detail;
+    EXPECT_EQ(result.dof, 0);
+    EXPECT_EQ(result.finite.instantaneous_dof, 1);
+    EXPECT_EQ(result.finite.mobility_class, MobilityClass::kShaky);
+    EXPECT_EQ(result.finite.method, FiniteMethod::kLocalDimension);
+    EXPECT_TRUE(result.full_cycle);  // no motion to follow
   }
 }
 

@@ -1,0 +1,546 @@
+// First order at q0, the second-order shortcut, and the numerical local
+// dimension test (Bates, Hauenstein, Peterson, Sommese, SIAM J. Numer. Anal.
+// 2009; Wampler, Hauenstein, Sommese, Mech. Mach. Theory 46, 2011): random
+// points near q0 projected onto V by minimum-norm Newton steps, at two
+// radii, tell tangent directions (displacement ~ radius) from normal ones
+// (~ radius^2).
+#include "engine/finite_mobility.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "engine/loop_kinematics.h"
+#include "engine/random.h"
+#include "engine/screw_check.h"
+#include "engine/second_order.h"
+
+namespace pocsynth::engine {
+
+namespace {
+
+using BasisMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+using WideMatrix =
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxMechanismJoints>;
+// Sampled directions beyond the kernel dimension: with m0 + 6 samples the
+// smallest tangent singular value of the displacements stays above ~0.3.
+constexpr int kExtraSamples = 6;
+// The curvature of V near q0 grows like the inverse of the closure
+// Jacobian's smallest nonzero singular value (a near-degenerate geometry
+// has one of ~1e-3): the test radius shrinks with it, so that the normal
+// displacements stay second order; not below kSmallestRadius, where
+// Newton's accuracy at a shaky point (~1e-6) is 2e-3 of the smaller radius.
+constexpr double kRadiusPerSingularValue = 1.0;
+constexpr double kSmallestRadius = 2e-3;
+// Projections tried per sample before the test gives up (a new direction
+// each time).
+constexpr int kProjectionTries = 3;
+
+// The closure kernel, its left complement and the platform twists over it
+// at one configuration.
+struct FirstOrder {
+  int dof = 0;
+  int t = 0;
+  int r = 0;
+  JointMatrix kernel;
+  ResidualBasis left_null;
+  BasisMatrix platform;  // orthonormal basis of the platform twists
+  // Smallest nonzero singular value of the closure Jacobian: the distance
+  // to the nearest rank drop, which sets the curvature scale of V.
+  double smallest_kept = 1.0;
+  bool clear = true;           // the kernel's rank decision
+  bool platform_clear = true;  // the platform twists' rank decisions
+};
+
+// Rank decisions of the closure Jacobian at a sampled configuration (the
+// platform twists over its kernel keep the reference rule: a small genuine
+// platform twist is a fact of the motion there). Newton reaches a point of a
+// shaky motion only to ~1e-6 (the residual is quadratic in the distance
+// there), which leaves singular values of that size where V has zero ones;
+// the genuine values at a sample, radius 0.02 away from q0, are O(radius)
+// or larger. 1e-4 sits between; the gap test asks a factor 10 only, as the
+// kept values may be O(radius) small.
+constexpr double kSampleRankTolerance = 1e-4;
+constexpr double kSampleMinGap = 10.0;
+
+struct RankRule {
+  double tolerance = kRankTolerance;
+  double min_gap = kMinRankGap;
+};
+constexpr RankRule kReferenceRule{};
+constexpr RankRule kSampleRule{kSampleRankTolerance, kSampleMinGap};
+
+int DecidedRank(const Eigen::VectorXd& singular_values,
+                const RankRule& rule,
+                bool& clear) {
+  // Unit-scale twists: scale 1 (see kRankTolerance).
+  const RankDecision decision =
+      DecideRank(singular_values, 1.0, rule.tolerance, rule.min_gap);
+  clear = clear && decision.clear;
+  return decision.rank;
+}
+
+// Orthonormal basis of the platform twists `twists`, with its t and r.
+void PlatformMotion(const WideMatrix& twists, FirstOrder& out) {
+  const RankRule& rule = kReferenceRule;
+  if (twists.cols() == 0) {
+    out.platform = BasisMatrix(6, 0);
+    return;
+  }
+  const Eigen::JacobiSVD<WideMatrix> svd(twists, Eigen::ComputeFullU);
+  const int dim = DecidedRank(svd.singularValues(), rule, out.platform_clear);
+  out.platform = svd.matrixU().leftCols(dim);
+  out.r = 0;
+  if (dim > 0) {
+    const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 6> angular =
+        out.platform.topRows<3>();
+    out.r = DecidedRank(
+        Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 6>>(
+            angular)
+            .singularValues(),
+        rule,
+        out.platform_clear);
+  }
+  out.t = dim - out.r;
+}
+
+FirstOrder FirstOrderAt(const std::vector<LegTwists>& twists,
+                        int total,
+                        const RankRule& rule = kReferenceRule) {
+  FirstOrder out;
+  if (twists.size() == 1) {
+    out.dof = total;
+    out.kernel = JointMatrix::Identity(total, total);
+    out.left_null = ResidualBasis(0, 0);
+  } else {
+    const ClosureMatrix jacobian = ClosureJacobian(twists, total);
+    const Eigen::JacobiSVD<ClosureMatrix> svd(
+        jacobian, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const int rank = DecidedRank(svd.singularValues(), rule, out.clear);
+    if (rank > 0) out.smallest_kept = svd.singularValues()(rank - 1);
+    out.dof = total - rank;
+    out.kernel = svd.matrixV().rightCols(out.dof);
+    out.left_null = svd.matrixU().rightCols(jacobian.rows() - rank);
+  }
+  const int f1 = static_cast<int>(twists[0].cols());
+  PlatformMotion(twists[0] * out.kernel.topRows(f1), out);
+  return out;
+}
+
+// Closed under the bracket: [s_a, s_b] in span(S) for every pair. A platform
+// that does not move (d = 0) has no motion to call pure.
+bool IsSubalgebra(const BasisMatrix& basis) {
+  const int d = static_cast<int>(basis.cols());
+  if (d == 0) return false;
+  for (int a = 0; a < d; ++a) {
+    for (int b = a + 1; b < d; ++b) {
+      const Twist bracket = Bracket(basis.col(a), basis.col(b));
+      const Twist outside = bracket - basis * (basis.transpose() * bracket);
+      if (outside.norm() > kSubalgebraTolerance) return false;
+    }
+  }
+  return true;
+}
+
+bool SameSpace(const BasisMatrix& a, const BasisMatrix& b) {
+  if (a.cols() != b.cols()) return false;
+  if (a.cols() == 0) return true;
+  const BasisMatrix outside = b - a * (a.transpose() * b);
+  return outside.colwise().norm().maxCoeff() <= kSubgroupTolerance;
+}
+
+Eigen::VectorXd SingularValuesOf(const Eigen::MatrixXd& m) {
+  if (m.rows() == 0 || m.cols() == 0) return Eigen::VectorXd();
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+}
+
+// Tangent directions among sampled displacements over their radius: the
+// singular values at the smaller radius above kTangentSingularValue. Each
+// must be within kTangentScaling of its value at the larger radius, or the
+// count is unclear (a normal direction curved enough to look tangent).
+// Values below the cut are normal ones or round-off, whose ratio between
+// the radii means nothing.
+int CountTangent(const Eigen::VectorXd& large,
+                 const Eigen::VectorXd& small,
+                 bool& clear) {
+  int count = 0;
+  for (Eigen::Index i = 0; i < small.size(); ++i) {
+    if (!(small(i) > kTangentSingularValue)) continue;  // normal, or round-off
+    ++count;
+    const bool stable = large(i) < kTangentScaling * small(i) &&
+                        small(i) < kTangentScaling * large(i);
+    if (!stable) clear = false;
+  }
+  return count;
+}
+
+struct Sample {
+  JointVector q;   // the projected point
+  Twist platform;  // log of the platform pose (leg 1) at q
+  double distance = 0.0;
+};
+
+class LocalDimensionTest {
+ public:
+  LocalDimensionTest(const LoopKinematics& kinematics,
+                     const FirstOrder& reference,
+                     const FiniteOptions& options)
+      : kinematics_(kinematics),
+        reference_(reference),
+        options_(options),
+        radius_(std::clamp(reference.smallest_kept * kRadiusPerSingularValue,
+                           kSmallestRadius,
+                           options.radius)),
+        random_(options.seed) {}
+
+  FiniteMobility Run() {
+    FiniteMobility out;
+    out.method = FiniteMethod::kLocalDimension;
+    const int m0 = reference_.dof;
+    const int samples = m0 + kExtraSamples;
+    std::vector<JointVector> directions;
+    for (int j = 0; j < samples; ++j)
+      directions.push_back(RandomKernelDirection());
+    std::vector<Sample> large;
+    std::vector<Sample> small;
+    if (!Project(directions, radius_, large)) return Undecided(out);
+    const double farthest =
+        std::max_element(large.begin(), large.end(), [](auto& a, auto& b) {
+          return a.distance < b.distance;
+        })->distance;
+    if (farthest < kReturnedFraction * radius_) {
+      // Every nearby point came back to q0: an isolated configuration.
+      out.mobility_class = MobilityClass::kShaky;
+      return out;
+    }
+    if (!Project(directions, radius_ / kRadiusRatio, small))
+      return Undecided(out);
+    bool clear = true;
+    const int displaced = CountTangent(
+        SingularValuesOf(Displacements(large, radius_)),
+        SingularValuesOf(Displacements(small, radius_ / kRadiusRatio)),
+        clear);
+    if (!clear) {
+      detail_ =
+          "a sampled displacement is neither tangent nor normal to the motion";
+      return Undecided(out);
+    }
+    // The two farthest samples are generic points of the components they
+    // reached; their closure kernels bound the dimension there, which the
+    // displacements at q0 overstate when q0 is a singular point (a cone of
+    // motions spans more than its dimension).
+    std::vector<int> order(large.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return large[a].distance > large[b].distance;
+    });
+    std::vector<FirstOrder> landing;
+    std::vector<bool> keeps;
+    for (int i = 0; i < std::min<int>(2, static_cast<int>(order.size())); ++i) {
+      LoopState state;
+      JointVector q = large[order[i]].q;
+      kinematics_.Evaluate(q, state);
+      landing.push_back(
+          FirstOrderAt(state.twists, kinematics_.total(), kSampleRule));
+      if (!landing.back().clear) {
+        detail_ = "the rank at a nearby configuration is unclear";
+        return Undecided(out);
+      }
+      const std::string broken =
+          FindViolatedRelation(kinematics_.mechanism().closure(),
+                               kinematics_.MovedAxes(state),
+                               kWalkRelationTolerance);
+      keeps.push_back(broken.empty());
+      if (!broken.empty() && out.keeps_relations) {
+        out.keeps_relations = false;
+        out.detail = fmt::format(
+            "{} at a nearby configuration (the mechanism can leave the "
+            "operation mode of its declared relations)",
+            broken);
+      }
+    }
+    // Follow a motion that keeps the declared relations where one was met.
+    int chosen = -1;
+    for (int i = 0; i < static_cast<int>(landing.size()); ++i) {
+      const bool better =
+          chosen < 0 || (keeps[i] && !keeps[chosen]) ||
+          (keeps[i] == keeps[chosen] && landing[i].dof > landing[chosen].dof);
+      if (better) chosen = i;
+    }
+    const FirstOrder& at = landing[chosen];
+    out.dof = std::min(displaced, at.dof);
+    if (out.dof == m0) {
+      out.mobility_class = MobilityClass::kRegular;
+      out.t = reference_.t;
+      out.r = reference_.r;
+      out.internal_dof = m0 - (reference_.t + reference_.r);
+      out.pure = at.platform_clear && IsSubalgebra(reference_.platform) &&
+                 SameSpace(reference_.platform, at.platform);
+    } else if (at.dof == out.dof) {
+      // Nearby, the motion is regular: q0 is a singular point of it.
+      if (!at.platform_clear) {
+        detail_ =
+            "the platform's motion at a nearby regular configuration is "
+            "unclear";
+        return Undecided(out);
+      }
+      out.mobility_class = MobilityClass::kSingular;
+      out.t = at.t;
+      out.r = at.r;
+      out.internal_dof = at.dof - (at.t + at.r);
+      const int other = 1 - chosen;
+      out.pure = other < static_cast<int>(landing.size()) &&
+                 landing[other].dof == at.dof && IsSubalgebra(at.platform) &&
+                 SameSpace(at.platform, landing[other].platform);
+    } else {
+      // Rank-deficient all along the motion: its platform motion from the
+      // sampled platform displacements, at the same two radii.
+      out.mobility_class = MobilityClass::kShaky;
+      if (out.dof > 0 && !PlatformFromDisplacements(large, small, out))
+        return Undecided(out);
+    }
+    if (!detail_.empty()) out.detail = detail_;
+    return out;
+  }
+
+ private:
+  JointVector RandomKernelDirection() {
+    Eigen::VectorXd g(reference_.dof);
+    for (Eigen::Index i = 0; i < g.size(); ++i) g(i) = random_.Normal();
+    JointVector d = reference_.kernel * g;
+    return d / d.norm();
+  }
+
+  bool Project(std::vector<JointVector>& directions,
+               double radius,
+               std::vector<Sample>& out) {
+    out.clear();
+    for (JointVector& d : directions) {
+      bool projected = false;
+      for (int attempt = 0; attempt < kProjectionTries && !projected;
+           ++attempt) {
+        if (attempt > 0) d = RandomKernelDirection();
+        JointVector q = radius * d;
+        LoopState state;
+        if (!kinematics_.Project(q, state)) continue;
+        out.push_back({q, Log(state.platform[0]), q.norm()});
+        projected = true;
+      }
+      if (!projected) {
+        detail_ =
+            "Newton projection onto the loop closure did not converge for a "
+            "sample";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  static Eigen::MatrixXd Displacements(const std::vector<Sample>& samples,
+                                       double radius) {
+    Eigen::MatrixXd d(samples[0].q.size(), samples.size());
+    for (std::size_t j = 0; j < samples.size(); ++j)
+      d.col(j) = samples[j].q / radius;
+    return d;
+  }
+
+  bool PlatformFromDisplacements(const std::vector<Sample>& large,
+                                 const std::vector<Sample>& small,
+                                 FiniteMobility& out) {
+    auto platform =
+        [](const std::vector<Sample>& samples, double radius, int rows) {
+          Eigen::MatrixXd p(rows, samples.size());
+          for (std::size_t j = 0; j < samples.size(); ++j) {
+            p.col(j) = samples[j].platform.head(rows) / radius;
+          }
+          return p;
+        };
+    const double r1 = radius_;
+    const double r2 = radius_ / kRadiusRatio;
+    bool clear = true;
+    const int dim = CountTangent(SingularValuesOf(platform(large, r1, 6)),
+                                 SingularValuesOf(platform(small, r2, 6)),
+                                 clear);
+    out.r = CountTangent(SingularValuesOf(platform(large, r1, 3)),
+                         SingularValuesOf(platform(small, r2, 3)),
+                         clear);
+    out.t = dim - out.r;
+    out.internal_dof = out.dof - dim;
+    if (!clear || out.t < 0 || out.internal_dof < 0) {
+      detail_ =
+          "the platform displacements of the motion are neither tangent nor "
+          "normal";
+      return false;
+    }
+    return true;
+  }
+
+  FiniteMobility Undecided(FiniteMobility out) const {
+    out.decided = false;
+    out.detail = detail_;
+    return out;
+  }
+
+  const LoopKinematics& kinematics_;
+  const FirstOrder& reference_;
+  const FiniteOptions& options_;
+  const double radius_;
+  Random random_;
+  std::string detail_;
+};
+
+void SetInstantaneous(const FirstOrder& first, FiniteMobility& out) {
+  out.instantaneous_dof = first.dof;
+  out.instantaneous_t = first.t;
+  out.instantaneous_r = first.r;
+}
+
+// The instantaneous figures as the finite ones (regular, or undecided).
+void AsInstantaneous(const FirstOrder& first, FiniteMobility& out) {
+  out.dof = first.dof;
+  out.t = first.t;
+  out.r = first.r;
+  out.internal_dof = first.dof - (first.t + first.r);
+}
+
+// A regular motion is a displacement subgroup when its twist space is a
+// subalgebra that one nearby configuration of the motion shares. The nearby
+// configuration is a random point at the test radius projected onto V;
+// `kernel` (if given) keeps the point on the motion's tangent.
+bool RegularMotionIsPure(const LoopKinematics& kinematics,
+                         int dof,
+                         const BasisMatrix& platform,
+                         const JointMatrix* kernel,
+                         const FiniteOptions& options) {
+  if (!IsSubalgebra(platform)) return false;
+  Random random(options.seed);
+  JointVector q(kinematics.total());
+  if (kernel != nullptr) {
+    Eigen::VectorXd g(kernel->cols());
+    for (Eigen::Index i = 0; i < g.size(); ++i) g(i) = random.Normal();
+    q = *kernel * g;
+  } else {
+    for (Eigen::Index i = 0; i < q.size(); ++i) q(i) = random.Normal();
+  }
+  q *= options.radius / q.norm();
+  LoopState state;
+  if (!kinematics.Project(q, state)) return false;
+  const FirstOrder nearby = FirstOrderAt(state.twists, kinematics.total());
+  return nearby.clear && nearby.platform_clear && nearby.dof == dof &&
+         SameSpace(platform, nearby.platform);
+}
+
+}  // namespace
+
+const char* MobilityClassName(MobilityClass mobility_class) {
+  switch (mobility_class) {
+    case MobilityClass::kRegular:
+      return "regular";
+    case MobilityClass::kShaky:
+      return "shaky";
+    case MobilityClass::kSingular:
+      return "singular";
+  }
+  return "?";
+}
+
+const char* FiniteMethodName(FiniteMethod method) {
+  switch (method) {
+    case FiniteMethod::kFullRank:
+      return "full-rank";
+    case FiniteMethod::kSecondOrder:
+      return "second-order";
+    case FiniteMethod::kSecondOrderRigid:
+      return "second-order-rigid";
+    case FiniteMethod::kLocalDimension:
+      return "local-dimension";
+  }
+  return "?";
+}
+
+FiniteMobility AnalyseFiniteMobility(const Mechanism& mechanism,
+                                     const Realisation& realisation,
+                                     const FiniteOptions& options) {
+  const LoopKinematics kinematics(mechanism, realisation);
+  const FirstOrder first = FirstOrderAt(kinematics.home(), kinematics.total());
+  FiniteMobility out;
+  SetInstantaneous(first, out);
+  if (!first.clear || !first.platform_clear) {
+    AsInstantaneous(first, out);
+    out.decided = false;
+    out.detail = "the rank at the reference configuration is unclear";
+    return out;
+  }
+  if (first.dof == 0) return out;  // rigid at first order: rigid
+  if (options.second_order_shortcut) {
+    bool regular = first.left_null.cols() == 0;
+    if (!regular) {
+      const std::vector<Eigen::MatrixXd> forms =
+          SecondOrderForms(kinematics.home(), first.kernel, first.left_null);
+      if (SecondOrderVanishes(forms)) {
+        regular = true;
+        out.method = FiniteMethod::kSecondOrder;
+      } else if (SecondOrderRigid(forms)) {
+        out.method = FiniteMethod::kSecondOrderRigid;
+        out.mobility_class = MobilityClass::kShaky;
+        return out;
+      }
+    }
+    if (regular) {
+      AsInstantaneous(first, out);
+      out.pure = RegularMotionIsPure(
+          kinematics, first.dof, first.platform, &first.kernel, options);
+      return out;
+    }
+  }
+  LocalDimensionTest test(kinematics, first, options);
+  FiniteMobility finite = test.Run();
+  SetInstantaneous(first, finite);
+  if (!finite.decided) AsInstantaneous(first, finite);
+  return finite;
+}
+
+FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
+                                   const Realisation& realisation,
+                                   int dof,
+                                   int t,
+                                   int r,
+                                   int overconstraints,
+                                   const BasisMatrix& platform,
+                                   const FiniteOptions& options) {
+  FiniteMobility out;
+  if (dof > 0 && overconstraints > 0) {
+    out = AnalyseFiniteMobility(mechanism, realisation, options);
+    if (out.mobility_class == MobilityClass::kRegular && out.decided) {
+      out.dof = dof;
+      out.t = t;
+      out.r = r;
+      out.internal_dof = dof - (t + r);
+    }
+  } else if (dof > 0) {
+    out.dof = dof;
+    out.t = t;
+    out.r = r;
+    out.internal_dof = dof - (t + r);
+    out.pure = RegularMotionIsPure(LoopKinematics(mechanism, realisation),
+                                   dof,
+                                   platform,
+                                   nullptr,
+                                   options);
+  }
+  if (!out.decided) {
+    out.dof = dof;
+    out.t = t;
+    out.r = r;
+    out.internal_dof = dof - (t + r);
+  }
+  out.instantaneous_dof = dof;
+  out.instantaneous_t = t;
+  out.instantaneous_r = r;
+  return out;
+}
+
+}  // namespace pocsynth::engine

@@ -1,0 +1,250 @@
+// Finite mobility (design.md section 7) on both routes: the POC route (the
+// rules' realisation, second-order shortcut) and the numeric route (another
+// realisation, the local dimension test only), against the issue's
+// literature cases.
+#include "engine/finite_mobility.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "engine/mechanism.h"
+#include "engine/mechanism_json.h"
+#include "engine/mobility.h"
+#include "engine/screw_check.h"
+
+namespace pocsynth::engine {
+namespace {
+
+struct Case {
+  const char* name;
+  std::vector<std::string> legs;
+  const char* base;
+  const char* platform;
+  int dof, t, r;
+  MobilityClass mobility_class;
+  int instantaneous_dof, instantaneous_t, instantaneous_r;
+  bool pure;
+  const char* source;
+};
+
+std::vector<std::string> Copies(const std::string& chain, int count) {
+  return std::vector<std::string>(count, chain);
+}
+
+const Case kCases[] = {
+    // Three coplanar base joints, then a 3-R spherical group: the twist
+    // spaces meet in 3 dimensions at the assembled pose, but the second-order
+    // closure equations admit no motion (issue 11; checked independently by
+    // a numerical local dimension test on the configuration space).
+    {"3 x R#R*R*R, base coplanar",
+     Copies("R#R*R*R", 3),
+     "coplanar",
+     "general",
+     0,
+     0,
+     0,
+     MobilityClass::kShaky,
+     3,
+     1,
+     2,
+     false,
+     "issue 11"},
+    {"3-RPS",
+     Copies("R_|_P-S", 3),
+     "coplanar",
+     "general",
+     3,
+     1,
+     2,
+     MobilityClass::kRegular,
+     3,
+     1,
+     2,
+     false,
+     "K. H. Hunt, 'Structural kinematics of in-parallel-actuated robot-arms', "
+     "ASME J. Mech. "
+     "Trans. Autom. Des. 105, 1983: 1T2R with parasitic motions"},
+    {"Tsai 3-UPU",
+     Copies("R_|_R-P-R_|_R; 1||5; 2||4", 3),
+     "coplanar",
+     "coplanar",
+     3,
+     3,
+     0,
+     MobilityClass::kRegular,
+     3,
+     3,
+     0,
+     true,
+     "L.-W. Tsai, 'Kinematics of a three-dof platform with three extensible "
+     "limbs', 1996: "
+     "pure translation T(3)"},
+    {"spherical 3-RRR",
+     Copies("R*R*R", 3),
+     "concurrent",
+     "concurrent",
+     3,
+     0,
+     3,
+     MobilityClass::kRegular,
+     3,
+     0,
+     3,
+     true,
+     "C. Gosselin, J. Angeles, spherical 3-RRR (1989): rotations about one "
+     "point, SO(3)"},
+    {"planar 3-RRR",
+     Copies("R||R||R", 3),
+     "parallel",
+     "parallel",
+     3,
+     2,
+     1,
+     MobilityClass::kRegular,
+     3,
+     2,
+     1,
+     true,
+     "C. Gosselin, J. Angeles (1988): planar motion, the subgroup G(u)"},
+    {"Tricept",
+     {"U-P-S", "U-P-S", "U-P-S", "R_|_R_|_P; 1_|_3"},
+     "general",
+     "general",
+     3,
+     1,
+     2,
+     MobilityClass::kRegular,
+     3,
+     1,
+     2,
+     false,
+     "K.-E. Neumann, Tricept (US 4,732,525); seed paper case study: 1T2R, "
+     "coupled motions"},
+    // The Schoenflies motion X(u): three translations and rotations about
+    // one direction, a displacement subgroup.
+    {"4 x R||R||R-R||R",
+     Copies("R||R||R-R||R", 4),
+     "parallel",
+     "general",
+     4,
+     3,
+     1,
+     MobilityClass::kRegular,
+     4,
+     3,
+     1,
+     true,
+     "Q. Li, J. M. Herve, 'Type synthesis of 3T1R parallel mechanisms', 2010"},
+};
+
+class FiniteMobilityTest : public ::testing::TestWithParam<Case> {};
+
+void ExpectCase(const Case& c, int dof, int t, int r, const FiniteMobility& m) {
+  EXPECT_EQ(dof, c.dof) << c.source;
+  EXPECT_EQ(t, c.t) << c.source;
+  EXPECT_EQ(r, c.r) << c.source;
+  EXPECT_TRUE(m.decided) << m.detail;
+  EXPECT_EQ(m.mobility_class, c.mobility_class)
+      << MobilityClassName(m.mobility_class);
+  EXPECT_EQ(m.instantaneous_dof, c.instantaneous_dof);
+  EXPECT_EQ(m.instantaneous_t, c.instantaneous_t);
+  EXPECT_EQ(m.instantaneous_r, c.instantaneous_r);
+  EXPECT_EQ(m.pure, c.pure);
+  EXPECT_EQ(m.internal_dof, 0);
+}
+
+TEST_P(FiniteMobilityTest, PocRouteGivesTheFiniteResult) {
+  const Case& c = GetParam();
+  const Mechanism m(SpecFromTexts(c.legs, c.base, c.platform));
+  const PocResult poc = AnalyzePoc(m);
+  ExpectCase(c, poc.dof, poc.t, poc.r, poc.mobility);
+}
+
+TEST_P(FiniteMobilityTest, NumericRouteGivesTheFiniteResult) {
+  const Case& c = GetParam();
+  const Mechanism m(SpecFromTexts(c.legs, c.base, c.platform));
+  const NumericResult numeric = CheckNumerically(m);
+  ASSERT_EQ(numeric.status, NumericStatus::kOk) << numeric.detail;
+  EXPECT_EQ(numeric.finite.method, FiniteMethod::kLocalDimension);
+  ExpectCase(c, numeric.dof, numeric.t, numeric.r, numeric.finite);
+}
+
+TEST_P(FiniteMobilityTest, NumericRouteIsSeedIndependent) {
+  const Case& c = GetParam();
+  const Mechanism m(SpecFromTexts(c.legs, c.base, c.platform));
+  for (const std::uint64_t seed : {11u, 12u}) {
+    NumericOptions options;
+    options.seed = seed;
+    options.random_base_frame = true;
+    const NumericResult numeric = CheckNumerically(m, options);
+    ASSERT_EQ(numeric.status, NumericStatus::kOk) << numeric.detail;
+    EXPECT_EQ(numeric.dof, c.dof);
+    EXPECT_EQ(numeric.finite.mobility_class, c.mobility_class);
+    EXPECT_EQ(numeric.finite.pure, c.pure);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Literature,
+                         FiniteMobilityTest,
+                         ::testing::ValuesIn(kCases),
+                         [](const auto& info) {
+                           std::string name;
+                           for (const char ch : std::string(info.param.name)) {
+                             name +=
+                                 std::isalnum(static_cast<unsigned char>(ch))
+                                     ? ch
+                                     : '_';
+                           }
+                           return name;
+                         });
+
+TEST(FiniteMobility, ShakyRigidIsDecidedAtSecondOrderOnThePocRoute) {
+  // The POC route does not need the sampled test for the rigid structure:
+  // no kernel direction extends to second order.
+  const Mechanism m(SpecFromTexts(Copies("R#R*R*R", 3), "coplanar", "general"));
+  const PocResult poc = AnalyzePoc(m);
+  EXPECT_EQ(poc.mobility.method, FiniteMethod::kSecondOrderRigid);
+  EXPECT_EQ(poc.label, "0");
+}
+
+TEST(FiniteMobility, OverconstrainedRegularMotionsPassTheSecondOrderTest) {
+  // The planar 3-RRR is overconstrained at first order (6 of 12 closure rows
+  // redundant) and moves: every kernel direction extends.
+  const Mechanism m(
+      SpecFromTexts(Copies("R||R||R", 3), "parallel", "parallel"));
+  const PocResult poc = AnalyzePoc(m);
+  EXPECT_GT(poc.overconstraints, 0);
+  EXPECT_EQ(poc.mobility.method, FiniteMethod::kSecondOrder);
+}
+
+TEST(FiniteMobility, WithoutOverconstraintsTheClosureHasFullRowRank) {
+  const Mechanism m(SpecFromTexts(Copies("U-P-S", 6), "general", "general"));
+  const PocResult poc = AnalyzePoc(m);
+  EXPECT_EQ(poc.overconstraints, 0);
+  EXPECT_EQ(poc.mobility.method, FiniteMethod::kFullRank);
+  EXPECT_EQ(poc.mobility.mobility_class, MobilityClass::kRegular);
+  EXPECT_TRUE(poc.mobility.pure);  // SE(3) itself
+}
+
+TEST(FiniteMobility, InternalMotionsAreCountedApart) {
+  // An S-S leg turns about the line through its two centres with the
+  // platform held still (6 joints, twist rank 5), and keeps one distance:
+  // six of them fix the platform (the six distances of a Stewart platform
+  // without its prismatic joints) and spin with 6 internal DOF.
+  const Mechanism m(SpecFromTexts(Copies("S-S", 6), "general", "general"));
+  const NumericResult numeric = CheckNumerically(m);
+  ASSERT_EQ(numeric.status, NumericStatus::kOk) << numeric.detail;
+  EXPECT_EQ(numeric.dof, 6);
+  EXPECT_EQ(numeric.t + numeric.r, 0);
+  EXPECT_EQ(numeric.finite.internal_dof, 6);
+  EXPECT_FALSE(numeric.finite.pure);  // the platform does not move
+  const PocResult poc = AnalyzePoc(m);
+  EXPECT_EQ(poc.dof, 6);
+  EXPECT_EQ(poc.label, "0");
+  EXPECT_EQ(poc.mobility.internal_dof, 6);
+}
+
+}  // namespace
+}  // namespace pocsynth::engine
