@@ -17,6 +17,7 @@ add_library(pocsynth_engine
   loop_kinematics.cc
   second_order.cc
   finite_mobility.cc
+  finite_motion.cc
   screw_check.cc
 )
 target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})

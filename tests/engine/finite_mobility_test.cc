@@ -3,6 +3,7 @@
 // realisation, the local dimension test only), against the issue's
 // literature cases.
 #include "engine/finite_mobility.h"
+#include "engine/finite_motion.h"
 
 #include <gtest/gtest.h>
 
@@ -244,6 +245,23 @@ TEST(FiniteMobility, InternalMotionsAreCountedApart) {
   EXPECT_EQ(poc.dof, 6);
   EXPECT_EQ(poc.label, "0");
   EXPECT_EQ(poc.mobility.internal_dof, 6);
+}
+
+TEST(FiniteMotion, PathsFollowTheMotionAndKeepTheClosure) {
+  // The planar 3-RRR moves in its plane: every pose keeps the nine axes
+  // parallel; the rigid structure gives the reference pose alone.
+  const Mechanism planar(SpecFromTexts(Copies("R||R||R", 3), "parallel", "parallel"));
+  const Realisation geometry = RealiseGeometry(planar, 5);
+  const MotionPath path = SampleFiniteMotion(planar, geometry, 8, 0.05, 9);
+  ASSERT_TRUE(path.moved) << path.detail;
+  EXPECT_EQ(path.axes.size(), 9u);
+  for (const auto& axes : path.axes) {
+    EXPECT_EQ(FindViolatedRelation(planar.closure(), axes, 1e-7), "");
+  }
+  const Mechanism rigid(SpecFromTexts(Copies("R#R*R*R", 3), "coplanar", "general"));
+  const MotionPath still = SampleFiniteMotion(rigid, RealiseGeometry(rigid, 5), 8, 0.05, 9);
+  EXPECT_FALSE(still.moved);
+  EXPECT_EQ(still.axes.size(), 1u);
 }
 
 }  // namespace
