@@ -138,6 +138,7 @@ void CatalogueReader::Impl::Decode(const Statement& row, CatalogueEntry& entry) 
   mechanism.id = row.ColumnInt64(0);
   const std::int64_t leg_ref = row.ColumnInt64(1);
   const int k = UnpackMechanismCode(row.ColumnInt64(2), mechanism);
+  UnpackMotionCode(row.ColumnInt64(3), mechanism);
   if (leg_ref > 0) {
     mechanism.legs.assign(k, leg_ref);
   } else {
@@ -182,7 +183,8 @@ std::vector<CatalogueEntry> CatalogueReader::Query(const Filter& filter) {
 void CatalogueReader::ForEach(const Filter& filter,
                               const std::function<void(const CatalogueEntry&)>& visit) {
   const QuerySql query = BuildQuery(filter);
-  std::string sql = "SELECT id, leg_ref, code FROM mechanisms" + query.where + query.order;
+  std::string sql =
+      "SELECT id, leg_ref, code, motion FROM mechanisms" + query.where + query.order;
   if (filter.limit) sql += " LIMIT ?";
   Statement select(impl_->db, sql);
   int index = 1;

@@ -35,6 +35,29 @@ enum class NumericStatus : std::uint8_t {
   kWalkFailed = 3,
 };
 
+/// Finite-mobility class of a mechanism; the values are those of
+/// engine::MobilityClass and of the catalogue's mobility_classes table.
+enum class MobilityClass : std::uint8_t {
+  kRegular = 0,
+  kShaky = 1,
+  kSingular = 2,
+};
+
+/// The finite-mobility figures beside the finite dof, t, r of a row
+/// (design.md section 7).
+struct MobilityRow {
+  MobilityClass mobility_class = MobilityClass::kRegular;
+  /// First order: the closure-Jacobian kernel at the reference configuration
+  /// (instantaneous_dof >= dof; each 0..kMaxDof, t and r 0..3).
+  int instantaneous_dof = 0;
+  int instantaneous_t = 0;
+  int instantaneous_r = 0;
+  int internal_dof = 0;  ///< leg motions with the platform held still, 0..31
+  bool pure = false;     ///< the platform motion is a displacement subgroup
+
+  friend bool operator==(const MobilityRow&, const MobilityRow&) = default;
+};
+
 /// State of an enumeration run (runs.status).
 enum class RunStatus : std::uint8_t { kRunning, kFinished, kFailed, kInterrupted };
 /// "running", "finished", "failed", "interrupted".
@@ -78,9 +101,12 @@ struct MechanismRow {
   /// A preset (kMatrix is not storable).
   engine::ArrangementPreset base = engine::ArrangementPreset::kGeneral;
   engine::ArrangementPreset platform = engine::ArrangementPreset::kGeneral;
-  int dof = 0;  ///< eq. (5), 0..kMaxDof
+  /// The finite result: the local dimension of the configuration space and
+  /// the platform's motion along it (eq. (5) and the POC where regular).
+  int dof = 0;  ///< 0..kMaxDof
   int t = 0;    ///< platform translations, 0..3
   int r = 0;    ///< platform rotations, 0..3
+  MobilityRow mobility;
   /// xi_Lj of the loops j = 1..k-1 (eq. 6), each 0..6.
   std::vector<int> loop_xi;
   PocStatus status = PocStatus::kDecided;

@@ -51,10 +51,12 @@ constexpr int kBusyTimeoutMilliseconds = 10000;
 /// Mechanism rows per INSERT statement: one statement execution (cursor,
 /// VDBE setup, several mallocs in this SQLite build) serves this many rows.
 constexpr int kRowsPerInsert = 64;
+/// leg_ref, code, motion.
+constexpr int kColumnsPerRow = 3;
 
 std::string MultiRowInsert(int rows) {
-  std::string sql = "INSERT INTO mechanisms (leg_ref, code) VALUES ";
-  for (int i = 0; i < rows; ++i) sql += i == 0 ? "(?,?)" : ",(?,?)";
+  std::string sql = "INSERT INTO mechanisms (leg_ref, code, motion) VALUES ";
+  for (int i = 0; i < rows; ++i) sql += i == 0 ? "(?,?,?)" : ",(?,?,?)";
   return sql;
 }
 
@@ -156,7 +158,7 @@ struct CatalogueWriter::Impl {
   std::vector<std::pair<std::string, std::int64_t>> pending_legs;
   std::vector<std::string> pending_leg_sets;
   std::int64_t pending_mechanisms = 0;
-  /// Rows added but not yet inserted: (leg_ref, code) pairs, flushed every
+  /// Rows added but not yet inserted: (leg_ref, code, motion) triples, flushed every
   /// kRowsPerInsert rows and before a commit. Their ids are known already:
   /// the writer holds the write lock for the whole batch, and ids continue
   /// from the largest.
@@ -243,7 +245,7 @@ void CatalogueWriter::Impl::Prepare() {
   constexpr bool kPersistent = true;
   insert_mechanism.emplace(db, MultiRowInsert(1), kPersistent);
   insert_mechanisms.emplace(db, MultiRowInsert(kRowsPerInsert), kPersistent);
-  buffered.reserve(2 * kRowsPerInsert);
+  buffered.reserve(kColumnsPerRow * kRowsPerInsert);
   insert_leg.emplace(db,
                      "INSERT INTO legs (joints, matrix, chain, t, r, leg_invariant) "
                      "VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
@@ -353,18 +355,21 @@ std::int64_t CatalogueWriter::Impl::AddMechanism(const MechanismRow& row) {
   ++pending_mechanisms;
   buffered.push_back(leg_ref);
   buffered.push_back(code);
-  if (buffered.size() == 2 * kRowsPerInsert) FlushMechanisms();
+  buffered.push_back(PackMotionCode(row));
+  if (buffered.size() == kColumnsPerRow * kRowsPerInsert) FlushMechanisms();
   return id;
 }
 
 void CatalogueWriter::Impl::FlushMechanisms() {
   if (buffered.empty()) return;
-  if (buffered.size() == 2 * kRowsPerInsert) {
-    for (int i = 0; i < 2 * kRowsPerInsert; ++i) insert_mechanisms->Bind(i + 1, buffered[i]);
+  if (buffered.size() == kColumnsPerRow * kRowsPerInsert) {
+    for (int i = 0; i < kColumnsPerRow * kRowsPerInsert; ++i) {
+      insert_mechanisms->Bind(i + 1, buffered[i]);
+    }
     insert_mechanisms->Run();
   } else {
-    for (std::size_t i = 0; i < buffered.size(); i += 2) {
-      insert_mechanism->Bind(1, buffered[i]).Bind(2, buffered[i + 1]).Run();
+    for (std::size_t i = 0; i < buffered.size(); i += kColumnsPerRow) {
+      insert_mechanism->Bind(1, buffered[i]).Bind(2, buffered[i + 1]).Bind(3, buffered[i + 2]).Run();
     }
   }
   buffered.clear();

@@ -73,6 +73,34 @@ std::int64_t PackMechanismCode(const MechanismRow& row, int joints) {
   return code;
 }
 
+std::int64_t PackMotionCode(const MechanismRow& row) {
+  namespace bits = motion_bits;
+  const MobilityRow& m = row.mobility;
+  CheckRange(static_cast<int>(m.mobility_class), 0, 2, "mobility class");
+  CheckRange(m.instantaneous_dof, 0, kMaxDof, "instantaneous dof");
+  CheckRange(m.instantaneous_t, 0, 3, "instantaneous t");
+  CheckRange(m.instantaneous_r, 0, 3, "instantaneous r");
+  CheckRange(m.internal_dof, 0, kMaxDof, "internal dof");
+  std::int64_t code = std::int64_t{static_cast<int>(m.mobility_class)} << bits::kClass;
+  code |= std::int64_t{m.pure} << bits::kPure;
+  code |= std::int64_t{(m.instantaneous_dof - row.dof) & 31} << bits::kInstantaneousDof;
+  code |= std::int64_t{(m.instantaneous_t - row.t) & 3} << bits::kInstantaneousT;
+  code |= std::int64_t{(m.instantaneous_r - row.r) & 3} << bits::kInstantaneousR;
+  code |= std::int64_t{m.internal_dof} << bits::kInternalDof;
+  return code;
+}
+
+void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
+  namespace bits = motion_bits;
+  MobilityRow& m = row.mobility;
+  m.mobility_class = static_cast<MobilityClass>(Field(motion, bits::kClass, 2));
+  m.pure = Field(motion, bits::kPure, 1) != 0;
+  m.instantaneous_dof = static_cast<int>((row.dof + Field(motion, bits::kInstantaneousDof, 5)) & 31);
+  m.instantaneous_t = static_cast<int>((row.t + Field(motion, bits::kInstantaneousT, 2)) & 3);
+  m.instantaneous_r = static_cast<int>((row.r + Field(motion, bits::kInstantaneousR, 2)) & 3);
+  m.internal_dof = static_cast<int>(Field(motion, bits::kInternalDof, 5));
+}
+
 int UnpackMechanismCode(std::int64_t code, MechanismRow& row) {
   const int k = static_cast<int>(Field(code, bits::kLegCount, 3));
   row.joints = static_cast<int>(Field(code, bits::kJoints, 6));

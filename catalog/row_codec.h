@@ -35,6 +35,25 @@ inline constexpr int kNumericT = 51;       // 2 bits, minus t, mod 4
 inline constexpr int kNumericR = 53;       // 2 bits, minus r, mod 4
 }  // namespace code_bits
 
+/// Bit positions of mechanisms.motion, the finite-mobility figures (schema
+/// version 2): a regular row without internal DOF stores 0 or 4 (pure), which
+/// SQLite keeps in at most one byte.
+namespace motion_bits {
+inline constexpr int kClass = 0;               // 2 bits, mobility_classes.id
+inline constexpr int kPure = 2;                // 1 bit
+inline constexpr int kInstantaneousDof = 3;    // 5 bits, minus dof, mod 32
+inline constexpr int kInstantaneousT = 8;      // 2 bits, minus t, mod 4
+inline constexpr int kInstantaneousR = 10;     // 2 bits, minus r, mod 4
+inline constexpr int kInternalDof = 12;        // 5 bits
+}  // namespace motion_bits
+
+/// mechanisms.motion of `row` (its mobility and finite dof, t, r). Throws
+/// Error naming the field when a value is out of range.
+std::int64_t PackMotionCode(const MechanismRow& row);
+/// Unpacks mechanisms.motion into row.mobility; row.dof, t, r must be set
+/// (UnpackMechanismCode first).
+void UnpackMotionCode(std::int64_t motion, MechanismRow& row);
+
 /// mechanisms.poc_key: the indexed low bits (t, r, joints, k), whose integer
 /// order is platform motion, then simplest first.
 constexpr std::int64_t PocKey(int t, int r, int joints, int legs) {

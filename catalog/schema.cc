@@ -27,6 +27,17 @@ auto Readable(Database& db, Read&& read) {
   }
 }
 
+// " (runs.parameters: {...})" of the first run, or "" when none is readable.
+std::string RunParametersText(Database& db) {
+  try {
+    Statement select(db, "SELECT parameters FROM runs ORDER BY id LIMIT 1");
+    if (select.Step()) return fmt::format(" (runs.parameters: {})", select.ColumnText(0));
+  } catch (const SqliteError&) {
+    // No runs table in this version: the message stands without it.
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string_view SchemaSql() { return generated::kSchemaSql; }
@@ -70,6 +81,14 @@ void CheckSchema(Database& db) {
     throw Error(fmt::format("{} is not a pocsynth catalogue ({})", db.path(),
                             IsEmptyDatabase(db) ? "an empty database"
                                                 : "no schema_version in a meta table"));
+  }
+  if (*version < kSchemaVersion) {
+    // Version 1 stored first-order (instantaneous) mobility as the result;
+    // its rows cannot be migrated without analysing them again.
+    throw Error(fmt::format(
+        "{} has catalogue schema version {} (first-order mobility); this program reads version "
+        "{}: rebuild it with `pocsynth enumerate --db NEW.db` and the parameters of its run{}",
+        db.path(), *version, kSchemaVersion, RunParametersText(db)));
   }
   if (*version != kSchemaVersion) {
     throw Error(fmt::format("{} has catalogue schema version {}; this program reads version {}",

@@ -61,7 +61,7 @@ int RunBench(const BenchOptions& options) {
   const double legs_seconds = Since(start);
   const enumerate::SymmetricSource source(legs.table.summaries, kLegs, kLegs);
 
-  auto run = [&](bool verify, bool store, const std::string& name) {
+  auto run = [&](bool verify, bool store, const std::string& name, bool finite = true) {
     std::unique_ptr<catalog::CatalogueWriter> writer;
     std::vector<std::int64_t> ids;
     std::unique_ptr<enumerate::BatchSink> sink = std::make_unique<CountingSink>();
@@ -78,6 +78,7 @@ int RunBench(const BenchOptions& options) {
     pipeline.threads = threads;
     pipeline.end = source.size();
     pipeline.analysis.verify_mobile = verify;
+    pipeline.analysis.finite_mobility = finite;
     const auto t0 = std::chrono::steady_clock::now();
     const auto summary = enumerate::RunPipeline(source, legs.table, *sink, pipeline);
     if (writer) {
@@ -99,6 +100,7 @@ int RunBench(const BenchOptions& options) {
   const std::uintmax_t legs_bytes = std::filesystem::file_size(dir / "legs.db");
   const auto [analyse_seconds, analysed] = run(false, false, "analyse");
   const auto [store_seconds, stored] = run(false, true, "store");
+  const auto [first_order_seconds, first_order] = run(false, true, "first_order", false);
   const auto [verify_seconds, verified] = run(true, true, "verify");
   const std::uintmax_t bytes = std::filesystem::file_size(dir / "store.db");
   std::filesystem::remove_all(dir);
@@ -116,6 +118,10 @@ int RunBench(const BenchOptions& options) {
       {"analysis_per_second", candidates / analyse_seconds},
       {"seconds", store_seconds},
       {"mechanisms_per_second", candidates / store_seconds},
+      {"first_order_seconds", first_order_seconds},
+      {"first_order_mechanisms_per_second", candidates / first_order_seconds},
+      {"finite_to_first_order_ratio", first_order_seconds / store_seconds},
+      {"non_regular", stored.by_class[1] + stored.by_class[2]},
       {"verified", verified.verified},
       {"verified_seconds", verify_seconds},
       {"verified_per_second", static_cast<double>(verified.verified) / verify_seconds},
@@ -131,10 +137,14 @@ int RunBench(const BenchOptions& options) {
               static_cast<unsigned long long>(source.size()), threads);
   std::printf("  leg generation + leg POCs: %zu legs in %.2f s\n", legs.generated.size(), legs_seconds);
   std::printf("  analysis (POC engine):     %.0f mechanisms/s\n", candidates / analyse_seconds);
-  std::printf("  end to end with storage:   %.0f mechanisms/s (%.2f s, %llu rows, %.1f bytes/row)\n",
+  std::printf("  end to end with storage:   %.0f mechanisms/s, finite mobility included (%.2f s, %llu rows, %.1f bytes/row)\n",
               candidates / store_seconds, store_seconds,
               static_cast<unsigned long long>(stored.stored),
               out["catalogue_bytes_per_row"].get<double>());
+  std::printf("  first order only:          %.0f mechanisms/s end to end without the finite "
+              "analysis (finite/first-order rate %.2f; %llu rows not regular)\n",
+              candidates / first_order_seconds, first_order_seconds / store_seconds,
+              static_cast<unsigned long long>(stored.by_class[1] + stored.by_class[2]));
   std::printf("  with the numeric check:    %.0f mechanisms/s end to end, %.0f verified/s\n",
               candidates / verify_seconds, out["verified_per_second"].get<double>());
   std::printf("  peak RSS: %.1f MiB\n", static_cast<double>(PeakRssBytes()) / (1 << 20));

@@ -5,6 +5,14 @@
 
 namespace pocsynth::cli {
 
+static_assert(static_cast<int>(catalog::MobilityClass::kRegular) ==
+                  static_cast<int>(engine::MobilityClass::kRegular) &&
+              static_cast<int>(catalog::MobilityClass::kShaky) ==
+                  static_cast<int>(engine::MobilityClass::kShaky) &&
+              static_cast<int>(catalog::MobilityClass::kSingular) ==
+                  static_cast<int>(engine::MobilityClass::kSingular),
+              "catalog::MobilityClass mirrors engine::MobilityClass and mobility_classes.id");
+
 std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const JobLegs& legs) {
   std::vector<std::int64_t> ids;
   ids.reserve(legs.generated.size());
@@ -33,6 +41,12 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
   row.r = item.r;
   for (int j = 0; j < item.loop_count; ++j) row.loop_xi.push_back(item.xi[j]);
   row.status = static_cast<catalog::PocStatus>(item.status);
+  row.mobility.mobility_class = static_cast<catalog::MobilityClass>(item.mobility_class);
+  row.mobility.instantaneous_dof = item.instantaneous_dof;
+  row.mobility.instantaneous_t = item.instantaneous_t;
+  row.mobility.instantaneous_r = item.instantaneous_r;
+  row.mobility.internal_dof = item.internal_dof;
+  row.mobility.pure = item.pure;
   if (item.numeric_run) {
     catalog::NumericRow numeric;
     numeric.dof = item.numeric_dof;

@@ -206,7 +206,8 @@ int Enumerate(const EnumerateOptions& options) {
   }
   writer.FinishRun(catalog::RunStatus::kFinished);
 
-  // The final summary: counts, and mechanisms by POC label.
+  // The final summary: counts, rows by finite-mobility class, and mechanisms
+  // by POC label.
   std::map<int, int> legs_by_joints;
   for (const auto& leg : legs.generated) ++legs_by_joints[leg.joint_count];
   std::printf("catalogue %s: %zu legs (", options.db.c_str(), legs.generated.size());
@@ -223,10 +224,16 @@ int Enumerate(const EnumerateOptions& options) {
               static_cast<unsigned long long>(summary.duplicates),
               static_cast<unsigned long long>(summary.invalid),
               static_cast<unsigned long long>(summary.verified), seconds, threads);
+  std::printf("this run by finite mobility: %llu mobile (finite DOF > 0); reference "
+              "configuration %llu regular, %llu shaky, %llu singular\n",
+              static_cast<unsigned long long>(summary.mobile),
+              static_cast<unsigned long long>(summary.by_class[0]),
+              static_cast<unsigned long long>(summary.by_class[1]),
+              static_cast<unsigned long long>(summary.by_class[2]));
   // Count through the writer's own connection (small page cache, no memory
   // map): peak memory must not grow with the size of the catalogue.
   catalog::CatalogueReader reader(writer.database());
-  std::printf("mechanisms by POC label:\n");
+  std::printf("mechanisms by POC label (finite motion):\n");
   for (const auto& count : reader.CountByLabel()) {
     std::printf("  %-6s %lld\n", count.label.c_str(), static_cast<long long>(count.count));
   }

@@ -16,6 +16,15 @@ namespace pocsynth::cli {
 
 namespace {
 
+const char* MobilityClassName(catalog::MobilityClass mobility_class) {
+  switch (mobility_class) {
+    case catalog::MobilityClass::kRegular: return "regular";
+    case catalog::MobilityClass::kShaky: return "shaky";
+    case catalog::MobilityClass::kSingular: return "singular";
+  }
+  return "?";
+}
+
 std::string CsvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string quoted = "\"";
@@ -42,6 +51,16 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                         {"loops", m.loop_xi},
                         {"overconstraints", m.overconstraints()},
                         {"joints", m.joints}};
+  const catalog::MobilityRow& mobility = m.mobility;
+  out["mobility"] = {
+      {"class", MobilityClassName(mobility.mobility_class)},
+      {"instantaneous",
+       {{"dof", mobility.instantaneous_dof},
+        {"t", mobility.instantaneous_t},
+        {"r", mobility.instantaneous_r},
+        {"label", engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r)}}},
+      {"internal_dof", mobility.internal_dof},
+      {"pure", mobility.pure}};
   if (m.numeric) {
     out["numeric"] = {{"dof", m.numeric->dof},
                       {"t", m.numeric->t},
@@ -50,6 +69,15 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                       {"agrees", m.numeric->agrees}};
   }
   return out;
+}
+
+// "; shaky: 3 instantaneous DOF 1T2R" where the row is not regular: the
+// first-order figures, which differ from the finite result, named as such.
+std::string MobilityNote(const catalog::MobilityRow& mobility) {
+  if (mobility.mobility_class == catalog::MobilityClass::kRegular) return "";
+  return fmt::format("; {}: {} instantaneous DOF {}", MobilityClassName(mobility.mobility_class),
+                     mobility.instantaneous_dof,
+                     engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r));
 }
 
 }  // namespace
@@ -80,7 +108,8 @@ int RunQuery(const QueryOptions& options) {
   }
   if (options.csv) {
     std::cout << "id,legs,joints,dof,t,r,label,base,platform,notation,loops,numeric_dof,"
-                 "numeric_t,numeric_r,full_cycle,agrees\n";
+                 "numeric_t,numeric_r,full_cycle,agrees,mobility_class,instantaneous_dof,"
+                 "instantaneous_t,instantaneous_r,internal_dof,pure\n";
     reader.ForEach(filter, [](const catalog::CatalogueEntry& e) {
       const auto& m = e.mechanism;
       std::string loops;
@@ -91,11 +120,16 @@ int RunQuery(const QueryOptions& options) {
                                m.dof, m.t, m.r, e.label, engine::PresetName(m.base),
                                engine::PresetName(m.platform), CsvField(e.notation), loops);
       if (m.numeric) {
-        std::cout << fmt::format("{},{},{},{},{}\n", m.numeric->dof, m.numeric->t, m.numeric->r,
+        std::cout << fmt::format("{},{},{},{},{},", m.numeric->dof, m.numeric->t, m.numeric->r,
                                  m.numeric->full_cycle ? 1 : 0, m.numeric->agrees ? 1 : 0);
       } else {
-        std::cout << ",,,,\n";
+        std::cout << ",,,,,";
       }
+      const catalog::MobilityRow& mobility = m.mobility;
+      std::cout << fmt::format("{},{},{},{},{},{}\n", MobilityClassName(mobility.mobility_class),
+                               mobility.instantaneous_dof, mobility.instantaneous_t,
+                               mobility.instantaneous_r, mobility.internal_dof,
+                               mobility.pure ? 1 : 0);
     });
     return 0;
   }
@@ -108,8 +142,8 @@ int RunQuery(const QueryOptions& options) {
                             engine::MotionLabel(m.numeric->t, m.numeric->r),
                             m.numeric->agrees ? ", agrees" : ", DISAGREES");
     }
-    std::cout << fmt::format("{:>8}  DOF {}  {:<5} {}  ({})\n", m.id, m.dof, e.label, e.notation,
-                             numeric);
+    std::cout << fmt::format("{:>8}  DOF {}  {:<5} {}  ({}{})\n", m.id, m.dof, e.label,
+                             e.notation, numeric, MobilityNote(m.mobility));
     ++count;
   });
   std::cout << fmt::format("{} mechanisms\n", count);

@@ -65,7 +65,8 @@ const char* PocStatusName(PocStatus status) {
   return "?";
 }
 
-PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed, bool name_directions) {
+PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed, bool name_directions,
+                     bool finite_mobility) {
   PocResult result;
   const Closure& closure = mechanism.closure();
   // The rules decide parallelism, containment and the derived translations
@@ -121,8 +122,14 @@ PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed, bool name_d
   if (result.dof == 0) result.t = result.r = 0;
   // The finite motion, from the rules' first-order result on the same
   // realisation (design.md section 7).
-  result.mobility = FiniteMobilityOfPoc(mechanism, geometry, result.dof, result.t, result.r,
-                                        result.overconstraints, platform.basis());
+  if (finite_mobility) {
+    result.mobility = FiniteMobilityOfPoc(mechanism, geometry, result.dof, result.t, result.r,
+                                          result.overconstraints, platform.basis());
+  } else {
+    result.mobility.dof = result.mobility.instantaneous_dof = result.dof;
+    result.mobility.t = result.mobility.instantaneous_t = result.t;
+    result.mobility.r = result.mobility.instantaneous_r = result.r;
+  }
   const bool regular = result.mobility.mobility_class == MobilityClass::kRegular;
   result.dof = result.mobility.dof;
   result.t = result.mobility.t;

@@ -67,7 +67,10 @@ inline constexpr std::uint64_t kDefaultPocSeed = 0x5eed;
 /// Runs the procedure. The result does not depend on `seed` (a test checks).
 /// Without `name_directions` the translations and rotations are left
 /// unnamed (an enumeration stores only t and r).
+/// Without `finite_mobility` the result stays first order (its `mobility`
+/// says regular with the first-order figures): for the benchmark that
+/// measures what the finite analysis costs, never for a result.
 PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed = kDefaultPocSeed,
-                     bool name_directions = true);
+                     bool name_directions = true, bool finite_mobility = true);
 
 }  // namespace pocsynth::engine

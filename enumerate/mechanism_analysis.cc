@@ -71,8 +71,9 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
   try {
     const engine::Mechanism mechanism = MechanismOf(item, table);
     out.closure_signature = ClosureSignature(mechanism);
-    const engine::PocResult poc = engine::AnalyzePoc(mechanism, engine::kDefaultPocSeed,
-                                                        /*name_directions=*/false);
+    const engine::PocResult poc =
+        engine::AnalyzePoc(mechanism, engine::kDefaultPocSeed,
+                           /*name_directions=*/false, options.finite_mobility);
     out.outcome = Outcome::kAnalysed;
     out.dof = poc.dof;
     out.t = poc.t;
@@ -83,7 +84,14 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
     }
     out.overconstraints = poc.overconstraints;
     out.status = poc.status;
-    if (options.verify_all || (options.verify_mobile && poc.dof > 0)) {
+    out.mobility_class = poc.mobility.mobility_class;
+    out.instantaneous_dof = poc.mobility.instantaneous_dof;
+    out.instantaneous_t = poc.mobility.instantaneous_t;
+    out.instantaneous_r = poc.mobility.instantaneous_r;
+    out.internal_dof = poc.mobility.internal_dof;
+    out.pure = poc.mobility.pure;
+    // Mobile at first order: a shaky structure is checked as well.
+    if (options.verify_all || (options.verify_mobile && poc.mobility.instantaneous_dof > 0)) {
       const engine::NumericResult numeric = engine::CheckNumerically(mechanism);
       out.numeric_run = true;
       out.numeric_dof = numeric.dof;

@@ -34,6 +34,9 @@ struct AnalysisOptions {
   bool verify_mobile = true;
   /// ... or on every valid one.
   bool verify_all = false;
+  /// The finite-mobility analysis of the POC route (always on for results;
+  /// off only to measure its cost in the benchmark).
+  bool finite_mobility = true;
 };
 
 enum class Outcome : std::uint8_t {
@@ -55,6 +58,13 @@ struct AnalysedItem {
   std::array<std::uint8_t, kMaxLegs - 1> xi{};
   int overconstraints = 0;
   engine::PocStatus status = engine::PocStatus::kDecided;
+  /// Finite mobility of the POC route (dof, t, r above are finite).
+  engine::MobilityClass mobility_class = engine::MobilityClass::kRegular;
+  int instantaneous_dof = 0;
+  int instantaneous_t = 0;
+  int instantaneous_r = 0;
+  int internal_dof = 0;
+  bool pure = false;
   bool numeric_run = false;
   int numeric_dof = 0;
   int numeric_t = 0;

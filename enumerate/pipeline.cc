@@ -47,6 +47,8 @@ class Deduplicator {
         continue;
       }
       ++summary.stored;
+      ++summary.by_class[static_cast<int>(item.mobility_class)];
+      summary.mobile += item.dof > 0;
       summary.verified += item.numeric_run;
       kept.push_back(std::move(item));
     }

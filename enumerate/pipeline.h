@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -50,6 +51,11 @@ struct PipelineSummary {
   std::uint64_t invalid = 0;
   std::uint64_t duplicates = 0;
   std::uint64_t verified = 0;
+  /// Stored rows by finite-mobility class (engine::MobilityClass order:
+  /// regular, shaky, singular), and the stored rows that move (finite DOF
+  /// above 0).
+  std::array<std::uint64_t, 3> by_class{};
+  std::uint64_t mobile = 0;
 };
 
 PipelineSummary RunPipeline(const MechanismSource& source, const LegTable& table,

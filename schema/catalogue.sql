@@ -1,4 +1,7 @@
--- pocsynth catalogue schema, version 1 (documented in schema/README.md).
+-- pocsynth catalogue schema, version 2 (documented in schema/README.md).
+-- Version 2: dof, t, r, label and the query key hold the finite mobility
+-- (design.md section 7); the column motion holds its class and the
+-- first-order figures. A version 1 catalogue is refused, never misread.
 --
 -- This file is embedded in the program at build time and executed as one
 -- script on a new catalogue; every statement is idempotent (IF NOT EXISTS,
@@ -11,7 +14,7 @@ CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
   value NOT NULL
 ) WITHOUT ROWID;
-INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 1);
+INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 2);
 
 -- Base/platform arrangement presets (mechanism-format.md section 4); the id
 -- is the value stored in mechanisms.code.
@@ -37,6 +40,17 @@ CREATE TABLE IF NOT EXISTS numeric_statuses (
 INSERT OR IGNORE INTO numeric_statuses (id, name) VALUES
   (0, 'ok'), (1, 'ambiguous-rank'), (2, 'no-generic-geometry'),
   (3, 'walk-failed');
+
+-- Finite-mobility class of the reference configuration (design.md section
+-- 7): regular (the first-order result is the finite one), shaky (the
+-- first-order DOF exceeds the finite DOF at regular configurations too),
+-- singular (the reference configuration is a singularity of the motion).
+CREATE TABLE IF NOT EXISTS mobility_classes (
+  id   INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE
+);
+INSERT OR IGNORE INTO mobility_classes (id, name) VALUES
+  (0, 'regular'), (1, 'shaky'), (2, 'singular');
 
 -- One row per distinct leg. `matrix` is the closed ordered topology matrix
 -- as compact JSON ("[[8,1],[1,9]]"), the leg's identity; `chain` is its
@@ -76,10 +90,12 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 -- high bits, so that a typical row's code takes 6 bytes):
 --   bits  0-2   k               number of legs, 1..6
 --   bits  3-8   joints          total joints of the k legs, 1..36
---   bits  9-10  r               platform rotations, 0..3      (POC rules)
---   bits 11-12  t               platform translations, 0..3   (POC rules)
+--   bits  9-10  r               platform rotations, 0..3      (finite)
+--   bits 11-12  t               platform translations, 0..3   (finite)
 --               -> poc_key = bits 0-12 = t*2048 + r*512 + joints*8 + k
---   bits 13-17  dof             DOF by eq. (5), 0..31
+--   bits 13-17  dof             finite DOF, 0..31: the local dimension of
+--                               the configuration space; eq. (5) where the
+--                               reference configuration is regular
 --   bits 18-20  base            arrangements.id
 --   bits 21-23  platform        arrangements.id
 --   bits 24-25  status          poc_statuses.id
@@ -88,9 +104,19 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --   bit  29     full_cycle      mobility survives a finite motion (idem)
 --   bit  30     agrees          POC rules and numeric check agree  (idem)
 --   bits 31-45  xi of loop j = 1..5 at bit 31 + 3(j-1), 0..6; 0 for j >= k
---   bits 46-50  (numeric dof - dof) mod 32                      (idem)
+--               (xi are first-order counts, as eq. (6) defines them)
+--   bits 46-50  (numeric dof - dof) mod 32, numeric finite DOF  (idem)
 --   bits 51-52  (numeric t - t) mod 4                           (idem)
 --   bits 53-54  (numeric r - r) mod 4                           (idem)
+--
+-- motion, the finite-mobility figures (0 for a regular row without
+-- internal DOF that is not pure, which SQLite stores in no byte at all):
+--   bits  0-1   mobility class  mobility_classes.id
+--   bit   2     pure            the platform motion is a displacement subgroup
+--   bits  3-7   (instantaneous dof - dof) mod 32   first order at the
+--   bits  8-9   (instantaneous t - t) mod 4        reference configuration
+--   bits 10-11  (instantaneous r - r) mod 4
+--   bits 12-16  internal dof    leg motions with the platform held still
 --
 -- poc_key is the only generated column: SQLite computes every generated
 -- column of a row on INSERT, and the other fields would triple the cost
@@ -99,6 +125,7 @@ CREATE TABLE IF NOT EXISTS mechanisms (
   id      INTEGER PRIMARY KEY,
   leg_ref INTEGER NOT NULL,
   code    INTEGER NOT NULL,
+  motion  INTEGER NOT NULL DEFAULT 0,
   poc_key INTEGER AS (code & 8191) VIRTUAL
 );
 
@@ -161,7 +188,13 @@ SELECT id, leg_ref,
   CASE WHEN (code >> 26) & 1 THEN
     (((code >> 9) & 3) + ((code >> 53) & 3)) & 3 END AS numeric_r,
   CASE WHEN (code >> 26) & 1 THEN (code >> 29) & 1 END AS full_cycle,
-  CASE WHEN (code >> 26) & 1 THEN (code >> 30) & 1 END AS agrees
+  CASE WHEN (code >> 26) & 1 THEN (code >> 30) & 1 END AS agrees,
+  motion & 3 AS mobility_class,
+  (((code >> 13) & 31) + ((motion >> 3) & 31)) & 31 AS instantaneous_dof,
+  (((code >> 11) & 3) + ((motion >> 8) & 3)) & 3 AS instantaneous_t,
+  (((code >> 9) & 3) + ((motion >> 10) & 3)) & 3 AS instantaneous_r,
+  (motion >> 12) & 31 AS internal_dof,
+  (motion >> 2) & 1 AS pure
 FROM mechanisms;
 
 -- Every (mechanism, position, leg) triple, position 1 = leg 1: join it with
@@ -193,16 +226,19 @@ SELECT m.id,
        m.xi1, m.xi2, m.xi3, m.xi4, m.xi5, m.overconstraints,
        ps.name AS status,
        m.numeric_dof, m.numeric_t, m.numeric_r, m.full_cycle, m.agrees,
-       ns.name AS numeric_status, m.poc_key
+       ns.name AS numeric_status, m.poc_key,
+       mc.name AS mobility_class, m.instantaneous_dof, m.instantaneous_t,
+       m.instantaneous_r, m.internal_dof, m.pure
 FROM mechanisms_unpacked AS m
 LEFT JOIN legs AS l ON l.id = m.leg_ref
 LEFT JOIN leg_sets AS s ON s.id = -m.leg_ref
 LEFT JOIN arrangements AS b ON b.id = m.base
 LEFT JOIN arrangements AS p ON p.id = m.platform
 LEFT JOIN poc_statuses AS ps ON ps.id = m.status
-LEFT JOIN numeric_statuses AS ns ON ns.id = m.numeric_status;
+LEFT JOIN numeric_statuses AS ns ON ns.id = m.numeric_status
+LEFT JOIN mobility_classes AS mc ON mc.id = m.mobility_class;
 
--- Mechanisms per platform motion of the POC rules, read from the query
+-- Mechanisms per finite platform motion, read from the query
 -- index alone (a full-table GROUP BY on 10 M rows takes seconds; this, about
 -- half a second).
 CREATE VIEW IF NOT EXISTS label_counts (t, r, label, mechanisms) AS

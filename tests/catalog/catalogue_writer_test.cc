@@ -240,11 +240,26 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   { CatalogueWriter writer(newer, Options()); }
   {
     Database db(newer);
-    db.Execute("UPDATE meta SET value = 2 WHERE key = 'schema_version'");
+    db.Execute("UPDATE meta SET value = 3 WHERE key = 'schema_version'");
   }
   EXPECT_NE(ErrorMessage([&] { CatalogueWriter writer(newer, Options(true)); })
-                .find("has catalogue schema version 2; this program reads version 1"),
+                .find("has catalogue schema version 3; this program reads version 2"),
             std::string::npos);
+
+  // Version 1 stored first-order mobility: refused with the way to rebuild.
+  const std::string older = dir.File("older.db");
+  { CatalogueWriter writer(older, Options()); }
+  {
+    Database db(older);
+    db.Execute("UPDATE meta SET value = 1 WHERE key = 'schema_version'");
+  }
+  const std::string message =
+      ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
+  EXPECT_NE(message.find("has catalogue schema version 1 (first-order mobility); this program "
+                         "reads version 2: rebuild it with `pocsynth enumerate"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("runs.parameters"), std::string::npos) << message;
 
   const std::string text = dir.File("text.db");
   std::ofstream(text) << "plain text, certainly not an SQLite database header at all\n";

@@ -21,8 +21,12 @@ namespace {
 using engine::ArrangementPreset;
 using testing::Mechanism;
 
-/// Issue 5's budget, including the query index.
-constexpr double kMaxBytesPerMechanismRow = 32.0;
+/// Issue 5's budget of 32 bytes, including the query index, plus the one
+/// record-header byte of schema version 2's motion column (its value takes no
+/// byte on a regular row). The synthetic rows below (every row checked, k up
+/// to 6) take 32.2 bytes in v2; the enumerated catalogue of `pocsynth bench`
+/// stays within issue 5's 32 (README, performance table).
+constexpr double kMaxBytesPerMechanismRow = 33.0;
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);

@@ -300,9 +300,13 @@ TEST_F(CatalogueFaultsTest, DamagedOrForeignFilesAreRefusedByNameAndLeftUntouche
   fs::copy_file(good, Path("version.db"));
   {
     catalog::Database version(Path("version.db"), catalog::Database::Mode::kReadWrite);
-    version.Execute("UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+    version.Execute("UPDATE meta SET value = '1' WHERE key = 'schema_version'");
   }
-  files.push_back({"version.db", ReadBytes(Path("version.db")), "schema version 2"});
+  // A version 1 catalogue (first-order results) is refused by every command
+  // with the way to rebuild it.
+  files.push_back({"version.db", ReadBytes(Path("version.db")),
+                   "schema version 1 (first-order mobility); this program reads version 2: "
+                   "rebuild it with `pocsynth enumerate"});
 
   for (const BadFile& file : files) {
     SCOPED_TRACE(file.name);
