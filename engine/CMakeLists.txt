@@ -15,6 +15,9 @@ add_library(pocsynth_engine
   twist_space.cc
   geometric_realisation.cc
   screw_check.cc
+  degenerate_geometry.cc
+  mechanism_notation.cc
+  arrangement_directions.cc
 )
 target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(pocsynth_engine PUBLIC cxx_std_20)

@@ -159,6 +159,7 @@ LegSpec ParseChain(std::string_view chain, const std::string& leg_label) {
   if (scan.Peek() == ';') scan.Fail("expected a joint letter before ';'");
   Relation pending = Relation::kArbitrary;
   bool expect_joint = true;
+  char last_letter = 0;  // upper case, to recognise a parallelogram "Pa"
   while (!scan.AtEnd() && scan.Peek() != ';') {
     if (expect_joint) {
       const std::string where = scan.Where();
@@ -179,10 +180,16 @@ LegSpec ParseChain(std::string_view chain, const std::string& leg_label) {
       if (first_new > 0) {
         leg.clauses.push_back({first_new - 1, first_new, pending, where});
       }
+      last_letter = static_cast<char>(std::toupper(static_cast<unsigned char>(scan.Peek())));
       scan.Advance(1);
       expect_joint = false;
     } else {
       if (!scan.TryOperator(&pending)) {
+        if (last_letter == 'P' && std::toupper(static_cast<unsigned char>(scan.Peek())) == 'A') {
+          scan.Fail(
+              "parallelogram joints ('Pa') are not supported: the format has R and P joints "
+              "(and C, U, S), not closed sub-loops");
+        }
         if (std::isalpha(static_cast<unsigned char>(scan.Peek()))) {
           scan.Fail(fmt::format("missing operator before {}", scan.CurrentChar()));
         }
@@ -319,6 +326,102 @@ std::string PrintChain(const Closure& leg, OperatorStyle style) {
                          clause.b + 1);
   }
   return chain;
+}
+
+namespace {
+
+// One joint of the neighbour part of a chain and the operator before it.
+struct ChainJoint {
+  char letter = 'R';
+  std::string op_before;  // empty for the first joint
+};
+
+}  // namespace
+
+std::string CompactChain(std::string_view chain) {
+  const std::size_t clauses_at = std::min(chain.find(';'), chain.size());
+  const std::string_view head = chain.substr(0, clauses_at);
+  std::vector<ChainJoint> joints;
+  std::size_t pos = 0;
+  std::string op;
+  while (pos < head.size()) {
+    const char c = head[pos];
+    if (c == 'R' || c == 'P') {
+      if (joints.empty() != op.empty()) return std::string(chain);
+      joints.push_back({c, op});
+      op.clear();
+      ++pos;
+      continue;
+    }
+    bool matched = false;
+    for (const auto& candidate : kOperators) {
+      if (head.substr(pos, candidate.text.size()) == candidate.text) {
+        if (!op.empty()) return std::string(chain);
+        op = std::string(candidate.text);
+        pos += candidate.text.size();
+        matched = true;
+        break;
+      }
+    }
+    if (!matched) return std::string(chain);
+  }
+  if (joints.empty() || !op.empty()) return std::string(chain);
+  const auto relation_of = [](const std::string& text) {
+    for (const auto& candidate : kOperators) {
+      if (candidate.text == text) return candidate.relation;
+    }
+    return Relation::kArbitrary;
+  };
+  const int f = static_cast<int>(joints.size());
+  // letter_at[j]: the letter that starts at joint j ('\0' inside a group).
+  std::vector<char> letter_at(f);
+  std::vector<int> group_size(f, 1);
+  for (int j = 0; j < f; ++j) letter_at[j] = joints[j].letter;
+  std::vector<char> taken(f, 0);
+  const auto free_run = [&](int first, int length) {
+    if (first + length > f) return false;
+    for (int j = first; j < first + length; ++j) {
+      if (taken[j]) return false;
+    }
+    return true;
+  };
+  const auto take = [&](int first, int length, char letter) {
+    for (int j = first; j < first + length; ++j) {
+      taken[j] = 1;
+      letter_at[j] = '\0';
+    }
+    letter_at[first] = letter;
+    group_size[first] = length;
+  };
+  // S first (it holds the most), then U, then C, each left to right.
+  for (int j = 0; j + 2 < f; ++j) {
+    if (free_run(j, 3) && joints[j].letter == 'R' && joints[j + 1].letter == 'R' &&
+        joints[j + 2].letter == 'R' &&
+        relation_of(joints[j + 1].op_before) == Relation::kCommonPoint &&
+        relation_of(joints[j + 2].op_before) == Relation::kCommonPoint) {
+      take(j, 3, 'S');
+    }
+  }
+  for (int j = 0; j + 1 < f; ++j) {
+    if (free_run(j, 2) && joints[j].letter == 'R' && joints[j + 1].letter == 'R' &&
+        relation_of(joints[j + 1].op_before) == Relation::kPerpendicular) {
+      take(j, 2, 'U');
+    }
+  }
+  for (int j = 0; j + 1 < f; ++j) {
+    const Relation relation = relation_of(joints[j + 1].op_before);
+    if (free_run(j, 2) && joints[j].letter == 'R' && joints[j + 1].letter == 'P' &&
+        (relation == Relation::kCoaxial || relation == Relation::kParallel)) {
+      take(j, 2, 'C');
+    }
+  }
+  std::string out;
+  for (int j = 0; j < f; j += group_size[j]) {
+    if (j > 0) out += joints[j].op_before;
+    out += letter_at[j];
+  }
+  out += chain.substr(clauses_at);
+  return out;
 }
 
 }  // namespace pocsynth::engine

@@ -24,4 +24,15 @@ std::string OperatorText(Relation relation, OperatorStyle style);
 /// whose closure gives back every display code.
 std::string PrintChain(const Closure& leg, OperatorStyle style = OperatorStyle::kAscii);
 
+/// The same chain with the letters a designer writes: `R*R*R` as S, then
+/// `R_|_R` as U, then `R/P` or `R||P` as C (for a prismatic joint coaxial
+/// means parallel, so both are a cylindrical joint), left to right, each
+/// joint in at most one letter. ParseChain reads the result back to exactly
+/// the joints and clauses of `chain` (the expansion of S, U and C is those
+/// operators, and `; i OP j` clauses keep their expanded indices), so it is
+/// a printing choice, not a new mechanism. `chain` is a chain such as
+/// PrintChain writes (joint letters R and P); anything else is returned
+/// unchanged.
+std::string CompactChain(std::string_view chain);
+
 }  // namespace pocsynth::engine

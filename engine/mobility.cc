@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
+#include "engine/arrangement_directions.h"
 #include "engine/geometric_realisation.h"
 #include "engine/twist_space.h"
 
@@ -14,7 +15,8 @@ namespace {
 // Names a subspace by joint axes: first the joints whose axis directions
 // span it (leg order), else the joint normal to a plane.
 OutputDirections NameDirections(const Subspace3& space, const Mechanism& mechanism,
-                                const std::vector<Eigen::Vector3d>& directions) {
+                                const std::vector<Eigen::Vector3d>& directions,
+                                const Realisation& geometry) {
   OutputDirections out;
   if (space.dim() == 0 || space.dim() == 3) return out;
   std::vector<Eigen::Vector3d> picked;
@@ -50,7 +52,10 @@ OutputDirections NameDirections(const Subspace3& space, const Mechanism& mechani
       }
     }
   }
-  out.refs.push_back("generic");
+  // Then the base or platform plane; "generic" (README glossary) only when
+  // no joint axis and neither plane names it.
+  const std::string by_arrangement = NameByArrangement(space, mechanism, geometry);
+  out.refs.push_back(by_arrangement.empty() ? "generic" : by_arrangement);
   return out;
 }
 
@@ -121,8 +126,8 @@ PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed, bool name_d
   if (result.dof == 0) result.t = result.r = 0;
   result.label = MotionLabel(result.t, result.r);
   if (name_directions && result.t + result.r > 0) {
-    result.translations = NameDirections(translations, mechanism, directions);
-    result.rotations = NameDirections(rotations, mechanism, directions);
+    result.translations = NameDirections(translations, mechanism, directions, geometry);
+    result.rotations = NameDirections(rotations, mechanism, directions, geometry);
   }
   return result;
 }
