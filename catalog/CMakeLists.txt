@@ -21,6 +21,7 @@ add_library(pocsynth_catalog
   notation.cc
   catalogue_writer.cc
   catalogue_reader.cc
+  entry_mechanism.cc
 )
 target_include_directories(pocsynth_catalog
   PUBLIC ${PROJECT_SOURCE_DIR}

@@ -3,18 +3,23 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <unordered_map>
 #include <utility>
+#include <variant>
 
 #include "catalog/database.h"
+#include "catalog/entry_mechanism.h"
 #include "catalog/motion_label.h"
 #include "catalog/notation.h"
 #include "catalog/row_codec.h"
 #include "catalog/schema.h"
 #include "catalog/sqlite_error.h"
 #include "catalog/statement.h"
+#include "engine/degenerate_geometry.h"
 #include "engine/error.h"
+#include "engine/mechanism.h"
 
 namespace pocsynth::catalog {
 namespace {
@@ -24,12 +29,49 @@ namespace {
 constexpr std::int64_t kMmapBytes = std::int64_t{1} << 30;
 constexpr int kCacheKibibytes = 16 * 1024;
 
+/// A value bound to a query parameter.
+using SqlValue = std::variant<std::int64_t, std::string>;
+
 /// WHERE and ORDER BY for a filter, with the values to bind in order.
 struct QuerySql {
   std::string where;
   std::string order;
-  std::vector<std::int64_t> values;
+  std::vector<SqlValue> values;
 };
+
+/// The POC method's overconstraints of a row, 6 (k - 1) - sum xi_Lj, from
+/// the packed code (the expression of the mechanisms_unpacked view).
+constexpr const char* kOverconstraintsSql =
+    "(6 * ((code & 7) - 1) - ((code >> 31) & 7) - ((code >> 34) & 7) - ((code >> 37) & 7)"
+    " - ((code >> 40) & 7) - ((code >> 43) & 7))";
+
+/// Prismatic joints of leg `l` (a legs row): its canonical chain writes every
+/// joint as one letter R or P, and the `; i OP j` clauses hold no letter.
+std::string PrismaticSql(const std::string& l) {
+  return fmt::format("(length({0}.chain) - length(replace({0}.chain, 'P', '')))", l);
+}
+
+/// Joint letters of leg `l` base to platform: its canonical chain up to the
+/// first ';' with the ASCII operators (- || _|_ / * #) removed.
+std::string LettersSql(const std::string& l) {
+  std::string head = fmt::format(
+      "substr({0}.chain, 1, CASE instr({0}.chain, ';') WHEN 0 THEN length({0}.chain) "
+      "ELSE instr({0}.chain, ';') - 1 END)", l);
+  for (const char* op : {"-", "|", "_", "/", "*", "#", " "}) {
+    head = fmt::format("replace({}, '{}', '')", head, op);
+  }
+  return head;
+}
+
+/// Prismatic joints of a mechanism row: k times its leg's, or the sum over
+/// its leg set.
+std::string RowPrismaticSql() {
+  return fmt::format(
+      "(CASE WHEN leg_ref > 0 THEN (code & 7) * (SELECT {0} FROM legs AS l WHERE l.id = "
+      "leg_ref) ELSE (SELECT sum({0}) FROM leg_sets AS s, json_each(s.legs) AS j JOIN legs AS "
+      "l ON l.id = j.value WHERE s.id = -leg_ref) END)",
+      PrismaticSql("l"));
+}
 
 QuerySql BuildQuery(const Filter& filter) {
   QuerySql query;
@@ -49,17 +91,60 @@ QuerySql BuildQuery(const Filter& filter) {
     query.values.push_back(low + (std::int64_t{1} << code_bits::kT) - 1);
   } else if (filter.r) {
     terms.push_back("((code >> 9) & 3) = ?");
-    query.values.push_back(*filter.r);
+    query.values.push_back(std::int64_t{*filter.r});
   }
   if (filter.legs) {
     // Written on poc_key when the index is used, so SQLite tests it on the
     // index entry before reading the row.
     terms.push_back(filter.t ? "(poc_key & 7) = ?" : "(code & 7) = ?");
-    query.values.push_back(*filter.legs);
+    query.values.push_back(std::int64_t{*filter.legs});
   }
   if (filter.dof) {
     terms.push_back("((code >> 13) & 31) = ?");
-    query.values.push_back(*filter.dof);
+    query.values.push_back(std::int64_t{*filter.dof});
+  }
+  if (filter.mobile_only) terms.push_back("((code >> 13) & 31) > 0");
+  if (filter.max_overconstraints) {
+    terms.push_back(std::string(kOverconstraintsSql) + " <= ?");
+    query.values.push_back(std::int64_t{*filter.max_overconstraints});
+  }
+  if (filter.base) {
+    terms.push_back("((code >> 18) & 7) = ?");
+    query.values.push_back(static_cast<std::int64_t>(*filter.base));
+  }
+  if (filter.platform) {
+    terms.push_back("((code >> 21) & 7) = ?");
+    query.values.push_back(static_cast<std::int64_t>(*filter.platform));
+  }
+  // Conditions on every leg: on the leg of a symmetric row, on each leg of a
+  // leg set.
+  std::vector<std::string> leg_terms;
+  std::vector<SqlValue> leg_values;
+  if (filter.max_leg_joints) {
+    leg_terms.push_back("l.joints <= ?");
+    leg_values.push_back(std::int64_t{*filter.max_leg_joints});
+  }
+  if (filter.max_leg_prismatic) {
+    leg_terms.push_back(PrismaticSql("l") + " <= ?");
+    leg_values.push_back(std::int64_t{*filter.max_leg_prismatic});
+  }
+  if (filter.leg_type) {
+    leg_terms.push_back(LettersSql("l") + " = ?");
+    leg_values.push_back(NormalizeLegType(*filter.leg_type));
+  }
+  if (!leg_terms.empty()) {
+    std::string every_leg;
+    for (std::size_t i = 0; i < leg_terms.size(); ++i) {
+      every_leg += (i == 0 ? "" : " AND ") + leg_terms[i];
+    }
+    terms.push_back(fmt::format(
+        "(CASE WHEN leg_ref > 0 THEN leg_ref IN (SELECT l.id FROM legs AS l WHERE {0}) "
+        "ELSE NOT EXISTS (SELECT 1 FROM leg_sets AS s, json_each(s.legs) AS j JOIN legs AS l "
+        "ON l.id = j.value WHERE s.id = -leg_ref AND NOT ({0})) END)",
+        every_leg));
+    for (int twice = 0; twice < 2; ++twice) {
+      query.values.insert(query.values.end(), leg_values.begin(), leg_values.end());
+    }
   }
   for (std::size_t i = 0; i < terms.size(); ++i) {
     query.where += (i == 0 ? " WHERE " : " AND ") + terms[i];
@@ -67,10 +152,28 @@ QuerySql BuildQuery(const Filter& filter) {
   if (filter.order == Order::kId) {
     query.order = " ORDER BY id";
   } else {
-    // code & 511 is joints * 8 + k: fewest joints, then fewest legs.
-    query.order = motion ? " ORDER BY poc_key, id" : " ORDER BY code & 511, id";
+    // code & 511 is joints * 8 + k: fewest joints, then fewest legs (the
+    // index order when t and r are fixed: SQLite sorts only within each
+    // index group, and stops early under a LIMIT). Then the tie-breakers of
+    // Order::kSimplestFirst: prismatic joints, overconstraints, agreeing
+    // full-cycle rows (bits 26, 29, 30 all set), general base, general
+    // platform.
+    query.order = fmt::format(
+        " ORDER BY {}, {}, {}, ((code >> 26) & 1) * ((code >> 29) & 1) * ((code >> 30) & 1) "
+        "DESC, ((code >> 18) & 7) <> 0, ((code >> 21) & 7) <> 0, id",
+        motion ? "poc_key" : "code & 511", RowPrismaticSql(), kOverconstraintsSql);
   }
   return query;
+}
+
+void BindAll(Statement& statement, const std::vector<SqlValue>& values, int& index) {
+  for (const SqlValue& value : values) {
+    if (const auto* number = std::get_if<std::int64_t>(&value)) {
+      statement.Bind(index++, *number);
+    } else {
+      statement.Bind(index++, std::string_view(std::get<std::string>(value)));
+    }
+  }
 }
 
 Database& Checked(Database& db) {
@@ -154,6 +257,7 @@ void CatalogueReader::Impl::Decode(const Statement& row, CatalogueEntry& entry) 
   }
   entry.label = FormatMotionLabel(mechanism.t, mechanism.r);
   entry.notation = MechanismNotation(entry.legs, mechanism.base, mechanism.platform);
+  entry.display_notation = DisplayNotation(entry.legs, mechanism.base, mechanism.platform);
 }
 
 CatalogueReader::CatalogueReader(const std::string& path) {
@@ -179,20 +283,40 @@ std::vector<CatalogueEntry> CatalogueReader::Query(const Filter& filter) {
   return entries;
 }
 
-void CatalogueReader::ForEach(const Filter& filter,
-                              const std::function<void(const CatalogueEntry&)>& visit) {
+namespace {
+
+// Whether a decoded row passes the checks that run on the stored data in C++
+// (no column holds them).
+bool PassesComputedChecks(const Filter& filter, const CatalogueEntry& entry) {
+  if (!filter.hide_degenerate) return true;
+  try {
+    const engine::Mechanism mechanism(SpecOfEntry(entry));
+    return !engine::FindDegenerateGeometry(mechanism).any();
+  } catch (const InvalidMechanism&) {
+    return false;  // a stored row that no longer closes is not shown as a design
+  }
+}
+
+}  // namespace
+
+void CatalogueReader::Scan(const Filter& filter,
+                           const std::function<bool(const CatalogueEntry&)>& visit) {
   const QuerySql query = BuildQuery(filter);
   std::string sql = "SELECT id, leg_ref, code FROM mechanisms" + query.where + query.order;
-  if (filter.limit) sql += " LIMIT ?";
+  // The computed checks drop rows after SQLite's LIMIT would have counted
+  // them: then the limit is applied here.
+  const bool sql_limit = filter.limit && !filter.hide_degenerate;
+  if (sql_limit) sql += " LIMIT ?";
   Statement select(impl_->db, sql);
   int index = 1;
-  for (const std::int64_t value : query.values) select.Bind(index++, value);
-  if (filter.limit) select.Bind(index++, *filter.limit);
+  BindAll(select, query.values, index);
+  if (sql_limit) select.Bind(index++, *filter.limit);
   CatalogueEntry entry;
   try {
     while (select.Step()) {
       impl_->Decode(select, entry);
-      visit(entry);
+      if (!PassesComputedChecks(filter, entry)) continue;
+      if (!visit(entry)) return;
     }
   } catch (const SqliteError& e) {
     // A damaged page is found only when a scan reaches it.
@@ -200,11 +324,69 @@ void CatalogueReader::ForEach(const Filter& filter,
   }
 }
 
+void CatalogueReader::ForEach(const Filter& filter,
+                              const std::function<void(const CatalogueEntry&)>& visit) {
+  std::int64_t shown = 0;
+  Scan(filter, [&](const CatalogueEntry& entry) {
+    if (filter.limit && shown >= *filter.limit) return false;
+    visit(entry);
+    ++shown;
+    return true;
+  });
+}
+
+std::vector<TypeEntry> CatalogueReader::Types(const Filter& filter) {
+  std::vector<TypeEntry> types;
+  std::unordered_map<std::string, std::size_t> index_of;
+  Filter every = filter;
+  every.limit.reset();  // the limit counts types, and every row counts
+  Scan(every, [&](const CatalogueEntry& entry) {
+    // The legs up to order (equal ids: equal closed leg matrices) and the
+    // POC result: rows of one type differ only by their presets.
+    const MechanismRow& m = entry.mechanism;
+    std::vector<std::int64_t> legs = m.legs;
+    std::sort(legs.begin(), legs.end());
+    std::string key = fmt::format("{} {} {} {}", m.dof, m.t, m.r, static_cast<int>(m.status));
+    for (const std::int64_t leg : legs) key += " " + std::to_string(leg);
+    const auto [found, inserted] = index_of.emplace(std::move(key), types.size());
+    if (inserted) types.push_back({entry, 0});
+    ++types[found->second].count;
+    return true;
+  });
+  if (filter.limit && static_cast<std::int64_t>(types.size()) > *filter.limit) {
+    types.resize(static_cast<std::size_t>(*filter.limit));
+  }
+  return types;
+}
+
+std::optional<CatalogueEntry> CatalogueReader::Entry(std::int64_t id) {
+  Statement select(impl_->db, "SELECT id, leg_ref, code FROM mechanisms WHERE id = ?1");
+  select.Bind(1, id);
+  try {
+    if (!select.Step()) return std::nullopt;
+    CatalogueEntry entry;
+    impl_->Decode(select, entry);
+    return entry;
+  } catch (const SqliteError& e) {
+    ThrowUnreadable(e, impl_->db.path());
+  }
+}
+
 std::int64_t CatalogueReader::Count(const Filter& filter) {
+  if (filter.hide_degenerate) {
+    std::int64_t count = 0;
+    Filter every = filter;
+    every.limit.reset();
+    Scan(every, [&count](const CatalogueEntry&) {
+      ++count;
+      return true;
+    });
+    return count;
+  }
   const QuerySql query = BuildQuery(filter);
   Statement count(impl_->db, "SELECT count(*) FROM mechanisms" + query.where);
   int index = 1;
-  for (const std::int64_t value : query.values) count.Bind(index++, value);
+  BindAll(count, query.values, index);
   count.Step();
   return count.ColumnInt64(0);
 }

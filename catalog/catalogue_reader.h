@@ -16,9 +16,10 @@ namespace pocsynth::catalog {
 class Database;
 
 /// Reads a catalogue; single-threaded. Query order (Filter::order):
-/// kSimplestFirst is fewest total joints, then fewest legs, then id, and
-/// uses the query index when both t and r are given; kId is the generation
-/// order. Without the index (a run still being written) queries scan.
+/// kSimplestFirst (see Order) uses the query index when both t and r are
+/// given; kId is the generation order. Without the index (a run still being
+/// written) queries scan. Filter::hide_degenerate and Types() close each
+/// row's mechanism again from its stored legs (tens of microseconds a row).
 class CatalogueReader {
  public:
   /// Opens `path` read-only. Throws SqliteError when it cannot be opened,
@@ -38,6 +39,13 @@ class CatalogueReader {
   void ForEach(const Filter& filter, const std::function<void(const CatalogueEntry&)>& visit);
   /// Number of matching mechanisms (the limit is ignored).
   std::int64_t Count(const Filter& filter);
+  /// The types of the matching mechanisms (TypeEntry), each with its
+  /// first row in the filter's order as representative and its number of
+  /// matching rows, in the order of their representatives; the limit counts
+  /// types. Reads every matching row.
+  std::vector<TypeEntry> Types(const Filter& filter);
+  /// The mechanism with this id; nullopt when there is none.
+  std::optional<CatalogueEntry> Entry(std::int64_t id);
   /// Mechanisms per platform motion of the POC rules, by t then r.
   std::vector<LabelCount> CountByLabel();
 
@@ -54,6 +62,10 @@ class CatalogueReader {
   bool HasQueryIndex();
 
  private:
+  // Matching rows in order, SQL limit applied only when no computed check
+  // runs; stops when `visit` returns false.
+  void Scan(const Filter& filter, const std::function<bool(const CatalogueEntry&)>& visit);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,7 +1,12 @@
 // Small helpers of the row types.
 #include "catalog/catalogue_rows.h"
 
+#include <cctype>
 #include <numeric>
+
+#include <fmt/format.h>
+
+#include "engine/error.h"
 
 namespace pocsynth::catalog {
 
@@ -25,6 +30,28 @@ std::optional<RunStatus> RunStatusFromName(std::string_view name) {
 
 int MechanismRow::overconstraints() const {
   return 6 * (leg_count() - 1) - std::accumulate(loop_xi.begin(), loop_xi.end(), 0);
+}
+
+std::string NormalizeLegType(std::string_view letters) {
+  std::string out;
+  for (std::size_t i = 0; i < letters.size(); ++i) {
+    const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(letters[i])));
+    switch (c) {
+      case 'R': out += "R"; break;
+      case 'P': out += "P"; break;
+      case 'C': out += "RP"; break;
+      case 'U': out += "RR"; break;
+      case 'S': out += "RRR"; break;
+      case '-': break;
+      default:
+        if (std::isspace(static_cast<unsigned char>(c))) break;
+        throw Error(fmt::format("leg type '{}', char {}: '{}' is not a joint letter (R, P, or C, "
+                                "U, S for RP, RR, RRR)",
+                                letters, i + 1, letters[i]));
+    }
+  }
+  if (out.empty()) throw Error(fmt::format("leg type '{}': no joint letters", letters));
+  return out;
 }
 
 }  // namespace pocsynth::catalog

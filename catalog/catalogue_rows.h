@@ -102,11 +102,20 @@ struct CatalogueEntry {
   MechanismRow mechanism;
   std::string label;     ///< "<t>T<r>R" of the POC rules, "0" when immobile
   std::string notation;  ///< "3-R||R||R||P, base coplanar" (see notation.h)
+  /// The notation as `query` prints it, "3-R||R||C, base coplanar"
+  /// (DisplayNotation: U, S, C where they apply).
+  std::string display_notation;
   std::vector<LegRow> legs;  ///< the k legs, leg 1 first (repeats included)
 };
 
 enum class Order {
-  /// Fewest total joints, then fewest legs, then id.
+  /// Simplest first, the designs a designer would try first on top: fewest
+  /// joints in total, then fewest legs (both read from the query index),
+  /// then fewest prismatic joints (revolute joints are the cheaper, stiffer
+  /// and more often base-actuated ones), then fewest overconstraints (fewer
+  /// tolerances the assembly depends on), then rows whose numeric check
+  /// agrees and is full-cycle, then general base, then general platform
+  /// (fewer special conditions to build), then id.
   kSimplestFirst,
   /// By id: the generation order, deterministic for a given run.
   kId,
@@ -118,8 +127,39 @@ struct Filter {
   std::optional<int> r;     ///< platform rotations
   std::optional<int> dof;
   std::optional<int> legs;  ///< leg count k
+  /// At most this many overconstraints, 6 (k - 1) - sum xi_Lj.
+  std::optional<int> max_overconstraints;
+  /// Every leg has at most this many joints / prismatic joints.
+  std::optional<int> max_leg_joints;
+  std::optional<int> max_leg_prismatic;
+  /// Every leg's joint letters, base to platform, are these ("RRPRR"; see
+  /// NormalizeLegType).
+  std::optional<std::string> leg_type;
+  std::optional<engine::ArrangementPreset> base;      ///< a preset, not kMatrix
+  std::optional<engine::ArrangementPreset> platform;  ///< a preset, not kMatrix
+  /// Only rows with DOF > 0 (POC rules).
+  bool mobile_only = false;
+  /// Only rows free of degenerate geometry (engine::FindDegenerateGeometry,
+  /// computed from the stored legs and presets while reading: no column
+  /// holds it).
+  bool hide_degenerate = false;
   std::optional<std::int64_t> limit;
   Order order = Order::kSimplestFirst;
+};
+
+/// "RRPRR" from a designer's letters: upper case, C as RP, U as RR, S as
+/// RRR; whitespace and '-' ignored. Throws Error naming a letter that is not
+/// R, P, C, U or S.
+std::string NormalizeLegType(std::string_view letters);
+
+/// One type of mechanism: rows with the same legs (equal closed leg
+/// matrices) up to leg order and the same DOF, motion and POC status, which
+/// differ only by their arrangement presets (`3-R||R||R, platform parallel`
+/// and its variant with coaxial platform joints). Its first row in the
+/// query's order and how many rows of the query it has.
+struct TypeEntry {
+  CatalogueEntry representative;
+  std::int64_t count = 0;
 };
 
 /// One enumeration run (table runs).

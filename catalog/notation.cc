@@ -3,6 +3,9 @@
 
 #include <algorithm>
 
+#include "engine/chain_notation.h"
+#include "engine/mechanism_notation.h"
+
 namespace pocsynth::catalog {
 
 std::string MechanismNotation(std::span<const LegRow> legs,
@@ -34,6 +37,13 @@ std::string MechanismNotation(std::span<const LegRow> legs,
     text += engine::PresetName(platform);
   }
   return text;
+}
+
+std::string DisplayNotation(std::span<const LegRow> legs, engine::ArrangementPreset base,
+                            engine::ArrangementPreset platform) {
+  std::vector<std::string> chains;
+  for (const LegRow& leg : legs) chains.push_back(engine::CompactChain(leg.chain));
+  return engine::FormatMechanismNotation(chains, base, platform);
 }
 
 }  // namespace pocsynth::catalog

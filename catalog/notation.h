@@ -18,4 +18,11 @@ std::string MechanismNotation(std::span<const LegRow> legs,
                               engine::ArrangementPreset base,
                               engine::ArrangementPreset platform);
 
+/// The notation as `pocsynth query` prints it: MechanismNotation with each
+/// chain written with U, S, C where they apply (engine::CompactChain), e.g.
+/// "3-R||R||C, base coplanar". `analyze --mechanism` reads either form to
+/// the same mechanism.
+std::string DisplayNotation(std::span<const LegRow> legs, engine::ArrangementPreset base,
+                            engine::ArrangementPreset platform);
+
 }  // namespace pocsynth::catalog

@@ -1,10 +1,11 @@
 # cli: the pocsynth program; thin, argument parsing and printing only.
-add_library(pocsynth_cli_report analysis_report.cc)
+add_library(pocsynth_cli_report analysis_report.cc degenerate_report.cc)
 target_link_libraries(pocsynth_cli_report
   PUBLIC pocsynth_engine nlohmann_json::nlohmann_json
   PRIVATE pocsynth_warnings)
 
 add_library(pocsynth_cli_commands
+  analyze_command.cc
   enumerate_command.cc
   query_command.cc
   merge_command.cc
@@ -14,7 +15,7 @@ add_library(pocsynth_cli_commands
   program_version.cc)
 target_compile_definitions(pocsynth_cli_commands PRIVATE POCSYNTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pocsynth_cli_commands
-  PUBLIC pocsynth_enumerate pocsynth_catalog nlohmann_json::nlohmann_json
+  PUBLIC pocsynth_cli_report pocsynth_enumerate pocsynth_catalog nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb pocsynth_warnings)
 
 add_executable(pocsynth main.cc)

@@ -23,8 +23,17 @@ std::string PlatformPocText(const PocResult& poc) {
   std::string text = poc.label;
   if (poc.t == 0 && poc.r == 0) return text + " (immobile platform)";
   std::vector<std::string> parts;
-  if (poc.t > 0) parts.push_back(fmt::format("t || {}", DirectionsText(poc.translations.refs)));
-  if (poc.r > 0) parts.push_back(fmt::format("r || {}", DirectionsText(poc.rotations.refs)));
+  // A single "⊥X" (the plane normal to axis X, or the normal of a named
+  // plane) reads "t ⊥ X": the directions perpendicular to X.
+  const auto part = [](const char* symbol, const std::vector<std::string>& refs) {
+    const std::string normal = "\u22a5";
+    if (refs.size() == 1 && refs[0].rfind(normal, 0) == 0) {
+      return fmt::format("{} {} {}", symbol, normal, refs[0].substr(normal.size()));
+    }
+    return fmt::format("{} || {}", symbol, DirectionsText(refs));
+  };
+  if (poc.t > 0) parts.push_back(part("t", poc.translations.refs));
+  if (poc.r > 0) parts.push_back(part("r", poc.rotations.refs));
   return fmt::format("{}: {}", text, fmt::join(parts, "; "));
 }
 
@@ -78,6 +87,8 @@ nlohmann::json ReportJson(const Mechanism& mechanism, const PocResult& poc,
                       {"label", numeric->label},
                       {"full_cycle", numeric->full_cycle},
                       {"agrees", engine::EnginesAgree(poc, *numeric)},
+                      {"verdict", engine::VerdictText(engine::VerdictOf(
+                                      numeric->status, engine::EnginesAgree(poc, *numeric)))},
                       {"status", engine::NumericStatusName(numeric->status)},
                       {"loops", numeric->loops},
                       {"seed", numeric->seed}};
@@ -95,7 +106,8 @@ std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
   for (int l = 0; l < mechanism.leg_count(); ++l) {
     const engine::Closure leg = engine::CloseLeg(mechanism.spec().legs[l]);
     const engine::LegPoc& leg_poc = poc.legs[l];
-    text += fmt::format("  leg {}: {}  POC {}  M = [{}; {}]\n", l + 1, engine::PrintChain(leg),
+    text += fmt::format("  leg {}: {}  POC {}  M = [{}; {}]\n", l + 1,
+                        engine::CompactChain(engine::PrintChain(leg)),
                         engine::MotionLabel(leg_poc.xi_t(), leg_poc.xi_r()),
                         fmt::join(leg_poc.matrix.t, " "), fmt::join(leg_poc.matrix.r, " "));
   }
@@ -113,14 +125,18 @@ std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
                         numeric->full_cycle ? "full-cycle" : "not full-cycle",
                         engine::NumericStatusName(numeric->status),
                         numeric->detail.empty() ? "" : ": " + numeric->detail);
-    if (numeric->status == engine::NumericStatus::kNoGeometry ||
-        numeric->status == engine::NumericStatus::kAmbiguousRank) {
-      text += "Engines not compared: the relations do not fix a generic geometry.\n";
-    } else if (engine::EnginesAgree(poc, *numeric)) {
-      text += "Engines agree.\n";
+    // The words of engine::VerdictText, as `query` prints them.
+    const engine::Verdict verdict =
+        engine::VerdictOf(numeric->status, engine::EnginesAgree(poc, *numeric));
+    std::string words = engine::VerdictText(verdict);
+    words[0] = 'E';
+    if (verdict == engine::Verdict::kNotCompared) {
+      text += fmt::format("{}: {}.\n", words, engine::NotComparedReason(numeric->status));
+    } else if (verdict == engine::Verdict::kAgree) {
+      text += words + ".\n";
     } else {
-      text += fmt::format("Engines DISAGREE: POC says DOF {} {}, the screw check DOF {} {}\n",
-                          poc.dof, poc.label, numeric->dof, numeric->label);
+      text += fmt::format("{}: POC says DOF {} {}, the screw check DOF {} {}\n", words, poc.dof,
+                          poc.label, numeric->dof, numeric->label);
     }
   }
   return text;

@@ -171,6 +171,18 @@ int Enumerate(const EnumerateOptions& options) {
 
   enumerate::ShardRange range{0, source->size()};
   if (shard) range = enumerate::PlanShard(*source, shard->first, shard->second);
+  if (!options.limits_given) {
+    // A bare `enumerate` runs a job of minutes on the defaults: say which.
+    std::printf("pocsynth enumerate: --legs %s --max-joints %d%s: %zu legs of 1..%d joints, "
+                "%llu candidates, numeric check: %s, into %s (Ctrl-C stops; --resume "
+                "continues)\n",
+                options.legs.c_str(), options.max_joints,
+                options.target.empty() ? "" : (" --target " + options.target).c_str(),
+                legs.generated.size(), options.max_joints,
+                static_cast<unsigned long long>(range.end - range.begin), options.verify.c_str(),
+                options.db.c_str());
+    std::fflush(stdout);
+  }
   enumerate::PipelineOptions pipeline;
   pipeline.threads = threads;
   // The resume point is an absolute item index (of the whole job).

@@ -22,6 +22,9 @@ struct EnumerateOptions {
   std::string shard;
   /// Legs added to the generated ones (chain notation), e.g. "U-P-S".
   std::vector<std::string> with_legs;
+  /// Both --legs and --max-joints were given; else the plan (legs, joints,
+  /// candidates) is printed before the job starts.
+  bool limits_given = true;
 };
 
 /// Runs the job; returns the exit status (0 done, 130 interrupted).

@@ -8,74 +8,38 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "cli/analysis_report.h"
+#include "cli/analyze_command.h"
 #include "cli/bench_command.h"
 #include "cli/enumerate_command.h"
 #include "cli/merge_command.h"
+#include "cli/program_version.h"
 #include "cli/query_command.h"
 #include "engine/error.h"
-#include "engine/mechanism_json.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
 
 namespace {
 
 using namespace pocsynth;
 
-struct AnalyzeOptions {
-  std::string file;
-  std::vector<std::string> legs;
-  int leg_count = 0;
-  bool leg_count_given = false;
-  std::string base = "general";
-  std::string platform = "general";
-  std::string name;
-  bool json = false;
-  bool verify = false;
-};
-
-engine::MechanismSpec SpecFromOptions(const AnalyzeOptions& options) {
-  if (!options.file.empty()) {
-    if (!options.legs.empty()) {
-      throw InvalidMechanism("analyze: give either FILE or --leg, not both");
-    }
-    return engine::ReadMechanismFile(options.file);
-  }
-  if (options.legs.empty()) throw InvalidMechanism("analyze: give FILE or at least one --leg");
-  std::vector<std::string> chains = options.legs;
-  if (options.leg_count_given) {
-    if (options.leg_count < 1 || options.leg_count > 6) {
-      throw InvalidMechanism("analyze: --legs must be 1..6");
-    }
-    if (chains.size() != 1) {
-      throw InvalidMechanism("analyze: --legs N repeats one --leg; with several --leg, omit it");
-    }
-    chains.assign(options.leg_count, chains[0]);
-  }
-  return engine::SpecFromTexts(chains, options.base, options.platform, options.name);
-}
-
-int RunAnalyze(const AnalyzeOptions& options) {
-  const engine::Mechanism mechanism(SpecFromOptions(options));
-  const engine::PocResult poc = engine::AnalyzePoc(mechanism);
-  std::optional<engine::NumericResult> numeric;
-  if (options.verify) numeric = engine::CheckNumerically(mechanism);
-  const engine::NumericResult* verified = numeric ? &*numeric : nullptr;
-  if (options.json) {
-    std::cout << cli::ReportJson(mechanism, poc, verified).dump(2) << "\n";
-  } else {
-    std::cout << cli::ReportText(mechanism, poc, verified);
-  }
-  return 0;
+// Every --help names each option's default (CLI11 prints the captured value)
+// and ends with one example.
+void Example(CLI::App* app, const std::string& example) {
+  app->footer("Example:\n  " + example);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"pocsynth: type synthesis of parallel mechanisms"};
+  CLI::App app{"pocsynth: type synthesis of parallel mechanisms (POC equations, numeric screw "
+               "check, SQLite catalogue)"};
+  app.option_defaults()->always_capture_default();
+  app.set_version_flag("--version", cli::ProgramVersion());
   app.require_subcommand(1);
-  AnalyzeOptions analyze;
+  Example(&app,
+          "pocsynth analyze examples/tricept.json --verify   (see `pocsynth COMMAND --help`)");
+
+  cli::AnalyzeOptions analyze;
   CLI::App* analyze_cmd = app.add_subcommand("analyze", "DOF and POC of one mechanism");
+  analyze_cmd->option_defaults()->always_capture_default();
   analyze_cmd->add_option("file", analyze.file, "mechanism JSON file");
   // One value per occurrence, taken whole: CLI11 would otherwise read matrix
   // JSON ("[[8,2],[2,9]]") as a bracketed list and split it at the commas.
@@ -85,53 +49,90 @@ int main(int argc, char** argv) {
       analyze_cmd->add_option("--legs", analyze.leg_count, "number of copies of the one --leg");
   analyze_cmd->add_option("--base", analyze.base, "base arrangement: preset or matrix JSON");
   analyze_cmd->add_option("--platform", analyze.platform, "platform arrangement: preset or matrix JSON");
+  analyze_cmd->add_option("--mechanism", analyze.mechanism,
+                          "a mechanism in the notation `query` prints, e.g. "
+                          "\"3-R||R||R||P, base coplanar\"");
+  analyze_cmd->add_option("--db", analyze.db, "catalogue file, with --id");
+  analyze_cmd->add_option("--id", analyze.id, "the catalogue row to analyse again");
   analyze_cmd->add_option("--name", analyze.name, "name echoed in the output");
   analyze_cmd->add_flag("--json", analyze.json, "print one JSON object");
-  analyze_cmd->add_flag("--verify", analyze.verify, "add the numeric screw-theory check");
+  analyze_cmd->add_flag("--verify", analyze.verify,
+                        "add the numeric screw-theory check (always run for a verified "
+                        "catalogue row)");
+  Example(analyze_cmd, "pocsynth analyze --leg \"R||R||R||P\" --legs 3 --base coplanar --platform coplanar");
 
   cli::EnumerateOptions enumerate;
   CLI::App* enumerate_cmd =
       app.add_subcommand("enumerate", "generate, analyse and catalogue mechanisms");
+  enumerate_cmd->option_defaults()->always_capture_default();
   enumerate_cmd->add_option("--db", enumerate.db, "catalogue file (SQLite)");
-  enumerate_cmd->add_option("--legs", enumerate.legs, "leg count: N or N-M (1..6)");
-  enumerate_cmd->add_option("--max-joints", enumerate.max_joints, "joints per leg, at most (1..6)");
+  CLI::Option* enumerate_legs =
+      enumerate_cmd->add_option("--legs", enumerate.legs, "leg count: N or N-M (1..6)");
+  CLI::Option* enumerate_joints =
+      enumerate_cmd->add_option("--max-joints", enumerate.max_joints, "joints per leg, at most (1..6)");
   enumerate_cmd->add_option("--target", enumerate.target,
-                            "target-driven synthesis with mixed legs, e.g. 1T2R");
-  enumerate_cmd->add_option("--threads", enumerate.threads, "threads (default: every core)");
+                            "target-driven synthesis with mixed legs, e.g. 1T2R (empty: every "
+                            "symmetric mechanism)");
+  enumerate_cmd->add_option("--threads", enumerate.threads, "threads (0: every core)");
   enumerate_cmd->add_flag("--resume", enumerate.resume, "continue an interrupted run");
   enumerate_cmd->add_option("--verify", enumerate.verify,
-                            "numeric check on: mobile (default), all, none");
+                            "numeric check on: mobile, all, none");
   enumerate_cmd->add_option("--with-leg", enumerate.with_legs,
                             "add this leg (chain) to the generated ones (repeatable)")
       ->allow_extra_args(false);
   enumerate_cmd->add_option("--shard", enumerate.shard,
-                            "i/N: only part i (0-based) of N balanced parts of the job");
+                            "i/N: only part i (0-based) of N balanced parts of the job "
+                            "(empty: the whole job)");
+  Example(enumerate_cmd, "pocsynth enumerate --db catalogue.db --legs 3 --max-joints 4");
 
   cli::QueryOptions query;
   CLI::App* query_cmd = app.add_subcommand("query", "list catalogued mechanisms, simplest first");
+  query_cmd->option_defaults()->always_capture_default();
   query_cmd->add_option("--db", query.db, "catalogue file");
-  query_cmd->add_option("--poc", query.poc, "platform motion, e.g. 3T, 1T2R");
-  query_cmd->add_option("--dof", query.dof, "degrees of freedom");
-  query_cmd->add_option("--legs", query.legs, "number of legs");
-  query_cmd->add_option("--limit", query.limit, "at most this many rows");
+  query_cmd->add_option("--poc", query.poc, "platform motion, e.g. 3T, 1T2R (empty: any)");
+  query_cmd->add_option("--dof", query.dof, "degrees of freedom (default: any)");
+  query_cmd->add_option("--legs", query.legs, "number of legs (default: any)");
+  query_cmd->add_option("--max-overconstraints", query.max_overconstraints,
+                        "at most this many overconstraints (default: any)");
+  query_cmd->add_option("--max-joints", query.max_joints,
+                        "every leg has at most this many joints (default: any)");
+  query_cmd->add_option("--max-prismatic", query.max_prismatic,
+                        "every leg has at most this many prismatic joints (default: any)");
+  query_cmd->add_option("--leg-type", query.leg_type,
+                        "every leg's joint letters base to platform, e.g. RRPRR (C, U, S "
+                        "read as RP, RR, RRR; empty: any)");
+  query_cmd->add_option("--base", query.base, "base preset, e.g. coplanar (empty: any)");
+  query_cmd->add_option("--platform", query.platform, "platform preset (empty: any)");
+  query_cmd->add_flag("--all", query.all,
+                      "every stored row (default: only mobile rows free of degenerate geometry)");
+  query_cmd->add_option("--group-by", query.group_by,
+                        "type: one line per type with its count and first id (empty: rows)");
+  query_cmd->add_option("--limit", query.limit, "at most this many rows or types (default: all)");
   auto* json_flag = query_cmd->add_flag("--json", query.json, "print a JSON array");
-  query_cmd->add_flag("--csv", query.csv, "print CSV (deterministic: a digest of the catalogue)")
+  query_cmd->add_flag("--csv", query.csv,
+                      "print CSV (with --all, deterministic: a digest of the catalogue)")
       ->excludes(json_flag);
+  Example(query_cmd, "pocsynth query --db catalogue.db --poc 1T2R --legs 3 --max-prismatic 1 --limit 10");
 
   std::string merge_out;
   std::vector<std::string> merge_shards;
   CLI::App* merge_cmd = app.add_subcommand("merge", "combine shard catalogues into one");
   merge_cmd->add_option("out", merge_out, "the merged catalogue (a new file)")->required();
   merge_cmd->add_option("shards", merge_shards, "the shard catalogues")->required();
+  Example(merge_cmd, "pocsynth merge all.db shard_0_of_2.db shard_1_of_2.db");
 
   cli::BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "time the enumeration stages on a fixed job");
-  bench_cmd->add_option("--threads", bench.threads, "threads (default: every core)");
+  bench_cmd->option_defaults()->always_capture_default();
+  bench_cmd->add_option("--threads", bench.threads, "threads (0: every core)");
   bench_cmd->add_flag("--json", bench.json, "print one JSON object");
+  Example(bench_cmd, "pocsynth bench --threads 2 --json");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "pocsynth: %s\n", e.what());
@@ -139,7 +140,8 @@ int main(int argc, char** argv) {
   }
   try {
     analyze.leg_count_given = legs_option->count() > 0;
-    if (analyze_cmd->parsed()) return RunAnalyze(analyze);
+    enumerate.limits_given = enumerate_legs->count() > 0 && enumerate_joints->count() > 0;
+    if (analyze_cmd->parsed()) return cli::RunAnalyze(analyze);
     if (enumerate_cmd->parsed()) return cli::RunEnumerate(enumerate);
     if (query_cmd->parsed()) return cli::RunQuery(query);
     if (merge_cmd->parsed()) return cli::RunMerge(merge_out, merge_shards);

@@ -10,6 +10,7 @@
 
 #include "catalog/catalogue_reader.h"
 #include "cli/enumerate_command.h"
+#include "engine/engine_agreement.h"
 #include "engine/error.h"
 
 namespace pocsynth::cli {
@@ -26,6 +27,10 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
+engine::Verdict VerdictOfRow(const catalog::NumericRow& numeric) {
+  return engine::VerdictOf(static_cast<engine::NumericStatus>(numeric.status), numeric.agrees);
+}
+
 nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
   const catalog::MechanismRow& m = entry.mechanism;
   nlohmann::json legs = nlohmann::json::array();
@@ -37,27 +42,51 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                         {"poc", {{"t", m.t}, {"r", m.r}, {"label", entry.label}}},
                         {"base", engine::PresetName(m.base)},
                         {"platform", engine::PresetName(m.platform)},
-                        {"notation", entry.notation},
+                        {"notation", entry.display_notation},
                         {"legs", legs},
                         {"loops", m.loop_xi},
                         {"overconstraints", m.overconstraints()},
                         {"joints", m.joints}};
   if (m.numeric) {
+    const engine::Verdict verdict = VerdictOfRow(*m.numeric);
     out["numeric"] = {{"dof", m.numeric->dof},
                       {"t", m.numeric->t},
                       {"r", m.numeric->r},
                       {"full_cycle", m.numeric->full_cycle},
-                      {"agrees", m.numeric->agrees}};
+                      {"agrees", m.numeric->agrees},
+                      {"status", engine::NumericStatusName(
+                                     static_cast<engine::NumericStatus>(m.numeric->status))},
+                      {"verdict", engine::VerdictText(verdict)}};
   }
   return out;
 }
 
-}  // namespace
-
-int RunQuery(const QueryOptions& options) {
-  if (!std::filesystem::exists(options.db)) {
-    throw Error(fmt::format("query: {}: no such catalogue", options.db));
+std::string NumericText(const catalog::MechanismRow& m) {
+  if (!m.numeric) return "not verified";
+  const engine::Verdict verdict = VerdictOfRow(*m.numeric);
+  if (verdict == engine::Verdict::kNotCompared) {
+    return fmt::format("{}: {}", engine::VerdictText(verdict),
+                       engine::NotComparedReason(
+                           static_cast<engine::NumericStatus>(m.numeric->status)));
   }
+  return fmt::format("numeric DOF {} {}, {}", m.numeric->dof,
+                     engine::MotionLabel(m.numeric->t, m.numeric->r),
+                     engine::VerdictText(verdict));
+}
+
+std::optional<engine::ArrangementPreset> PresetOption(const std::string& text,
+                                                      const char* flag) {
+  if (text.empty()) return std::nullopt;
+  const auto preset = engine::PresetFromName(text);
+  if (!preset) {
+    throw Error(fmt::format("query: {} '{}': expected general, parallel, coplanar, concurrent "
+                            "or orthogonal",
+                            flag, text));
+  }
+  return preset;
+}
+
+catalog::Filter FilterOf(const QueryOptions& options) {
   catalog::Filter filter;
   if (!options.poc.empty()) {
     const auto [t, r] = ParseMotionLabel(options.poc);
@@ -68,10 +97,103 @@ int RunQuery(const QueryOptions& options) {
   if (options.limit && *options.limit < 0) {
     throw Error(fmt::format("query: --limit {} must be 0 or more", *options.limit));
   }
+  const auto non_negative = [](const std::optional<int>& value, const char* flag) {
+    if (value && *value < 0) throw Error(fmt::format("query: {} {} must be 0 or more", flag, *value));
+  };
+  non_negative(options.max_joints, "--max-joints");
+  non_negative(options.max_prismatic, "--max-prismatic");
   filter.dof = options.dof;
   filter.legs = options.legs;
+  filter.max_overconstraints = options.max_overconstraints;
+  filter.max_leg_joints = options.max_joints;
+  filter.max_leg_prismatic = options.max_prismatic;
+  if (!options.leg_type.empty()) {
+    try {
+      filter.leg_type = catalog::NormalizeLegType(options.leg_type);
+    } catch (const Error& e) {
+      throw Error(fmt::format("query: --leg-type: {}", e.what()));
+    }
+  }
+  filter.base = PresetOption(options.base, "--base");
+  filter.platform = PresetOption(options.platform, "--platform");
+  filter.mobile_only = !options.all;
+  filter.hide_degenerate = !options.all;
   if (options.limit) filter.limit = *options.limit;
+  return filter;
+}
+
+void PrintCsvHeader(bool types) {
+  std::cout << (types ? "count," : "")
+            << "id,legs,joints,dof,t,r,label,base,platform,notation,loops,numeric_dof,"
+               "numeric_t,numeric_r,full_cycle,agrees\n";
+}
+
+void PrintCsvRow(const catalog::CatalogueEntry& e) {
+  const auto& m = e.mechanism;
+  std::string loops;
+  for (std::size_t j = 0; j < m.loop_xi.size(); ++j) {
+    if (j > 0) loops += ' ';
+    loops += std::to_string(m.loop_xi[j]);
+  }
+  std::cout << fmt::format("{},{},{},{},{},{},{},{},{},{},{},", m.id, m.leg_count(), m.joints,
+                           m.dof, m.t, m.r, e.label, engine::PresetName(m.base),
+                           engine::PresetName(m.platform), CsvField(e.display_notation), loops);
+  if (m.numeric) {
+    std::cout << fmt::format("{},{},{},{},{}\n", m.numeric->dof, m.numeric->t, m.numeric->r,
+                             m.numeric->full_cycle ? 1 : 0, m.numeric->agrees ? 1 : 0);
+  } else {
+    std::cout << ",,,,\n";
+  }
+}
+
+std::string TextRow(const catalog::CatalogueEntry& e) {
+  const auto& m = e.mechanism;
+  return fmt::format("{:>8}  DOF {}  {:<5} {}  ({})", m.id, m.dof, e.label, e.display_notation,
+                     NumericText(m));
+}
+
+int RunTypes(catalog::CatalogueReader& reader, const catalog::Filter& filter,
+             const QueryOptions& options) {
+  const std::vector<catalog::TypeEntry> types = reader.Types(filter);
+  if (options.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& type : types) {
+      nlohmann::json element = EntryJson(type.representative);
+      element["count"] = type.count;
+      out.push_back(std::move(element));
+    }
+    std::cout << out.dump(2) << "\n";
+  } else if (options.csv) {
+    PrintCsvHeader(true);
+    for (const auto& type : types) {
+      std::cout << type.count << ",";
+      PrintCsvRow(type.representative);
+    }
+  } else {
+    std::int64_t rows = 0;
+    for (const auto& type : types) {
+      std::cout << fmt::format("{:>6} x {}\n", type.count, TextRow(type.representative));
+      rows += type.count;
+    }
+    std::cout << fmt::format("{} types ({} mechanisms; the id is the first of each type)\n",
+                             types.size(), rows);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int RunQuery(const QueryOptions& options) {
+  if (!std::filesystem::exists(options.db)) {
+    throw Error(fmt::format("query: {}: no such catalogue", options.db));
+  }
+  if (!options.group_by.empty() && options.group_by != "type") {
+    throw Error(fmt::format("query: --group-by '{}': the only grouping is 'type'",
+                            options.group_by));
+  }
+  const catalog::Filter filter = FilterOf(options);
   catalog::CatalogueReader reader(options.db);
+  if (options.group_by == "type") return RunTypes(reader, filter, options);
   if (options.json) {
     nlohmann::json out = nlohmann::json::array();
     reader.ForEach(filter, [&out](const catalog::CatalogueEntry& e) { out.push_back(EntryJson(e)); });
@@ -79,40 +201,18 @@ int RunQuery(const QueryOptions& options) {
     return 0;
   }
   if (options.csv) {
-    std::cout << "id,legs,joints,dof,t,r,label,base,platform,notation,loops,numeric_dof,"
-                 "numeric_t,numeric_r,full_cycle,agrees\n";
-    reader.ForEach(filter, [](const catalog::CatalogueEntry& e) {
-      const auto& m = e.mechanism;
-      std::string loops;
-      for (std::size_t j = 0; j < m.loop_xi.size(); ++j) {
-        loops += (j ? " " : "") + std::to_string(m.loop_xi[j]);
-      }
-      std::cout << fmt::format("{},{},{},{},{},{},{},{},{},{},{},", m.id, m.leg_count(), m.joints,
-                               m.dof, m.t, m.r, e.label, engine::PresetName(m.base),
-                               engine::PresetName(m.platform), CsvField(e.notation), loops);
-      if (m.numeric) {
-        std::cout << fmt::format("{},{},{},{},{}\n", m.numeric->dof, m.numeric->t, m.numeric->r,
-                                 m.numeric->full_cycle ? 1 : 0, m.numeric->agrees ? 1 : 0);
-      } else {
-        std::cout << ",,,,\n";
-      }
-    });
+    PrintCsvHeader(false);
+    reader.ForEach(filter, [](const catalog::CatalogueEntry& e) { PrintCsvRow(e); });
     return 0;
   }
   std::int64_t count = 0;
   reader.ForEach(filter, [&count](const catalog::CatalogueEntry& e) {
-    const auto& m = e.mechanism;
-    std::string numeric = "not verified";
-    if (m.numeric) {
-      numeric = fmt::format("numeric DOF {} {}{}", m.numeric->dof,
-                            engine::MotionLabel(m.numeric->t, m.numeric->r),
-                            m.numeric->agrees ? ", agrees" : ", DISAGREES");
-    }
-    std::cout << fmt::format("{:>8}  DOF {}  {:<5} {}  ({})\n", m.id, m.dof, e.label, e.notation,
-                             numeric);
+    std::cout << TextRow(e) << "\n";
     ++count;
   });
-  std::cout << fmt::format("{} mechanisms\n", count);
+  std::cout << fmt::format("{} mechanisms{}\n", count,
+                           options.all ? "" : " (mobile, free of degenerate geometry; --all "
+                                              "shows every stored row)");
   return 0;
 }
 

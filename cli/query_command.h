@@ -1,5 +1,6 @@
 // `pocsynth query`: mechanisms of a catalogue by platform motion, simplest
-// first, as text, JSON or CSV (cli-contract.md).
+// first, as text, JSON or CSV (cli-contract.md "pocsynth query", "Query
+// filters and grouping").
 #pragma once
 
 #include <optional>
@@ -12,6 +13,15 @@ struct QueryOptions {
   std::string poc;  ///< motion label filter, "3T"
   std::optional<int> dof;
   std::optional<int> legs;
+  std::optional<int> max_overconstraints;
+  std::optional<int> max_joints;     ///< per leg
+  std::optional<int> max_prismatic;  ///< per leg
+  std::string leg_type;              ///< "RRPRR"; empty for any
+  std::string base;                  ///< preset name; empty for any
+  std::string platform;
+  /// Every stored row; else only mobile rows free of degenerate geometry.
+  bool all = false;
+  std::string group_by;  ///< "type" or empty
   std::optional<long long> limit;
   bool json = false;
   bool csv = false;

@@ -142,7 +142,7 @@ class CatalogueFaultsTest : public ::testing::Test {
     return RunPocsynth(Joined(args).substr(1));
   }
   std::string Digest(const std::string& db) const {
-    const auto result = RunPocsynth("query --db " + ShellQuote(db) + " --csv");
+    const auto result = RunPocsynth("query --all --db " + ShellQuote(db) + " --csv");
     EXPECT_EQ(result.status, 0) << result.err;
     return result.out;
   }
@@ -243,7 +243,7 @@ TEST_F(CatalogueFaultsTest, CtrlCCommitsTheBatchMarksTheRunInterruptedAndExits13
   bool finished = false;
   for (int i = 0; i < 600 && !(finished = Exited(pid, &status)); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const auto rows = RunPocsynth("query --db " + ShellQuote(db) + " --limit 1 --csv");
+    const auto rows = RunPocsynth("query --all --db " + ShellQuote(db) + " --limit 1 --csv");
     if (rows.status == 0 && LineCount(rows.out) > 1) break;
   }
   ASSERT_FALSE(finished) << "the run finished before Ctrl-C";
@@ -351,7 +351,7 @@ TEST_F(CatalogueFaultsTest, QueriesWhileARunWritesSeeCommittedPrefixes) {
   bool finished = false;
   bool readable = false;
   while (!(finished = Exited(pid, &status))) {
-    const auto result = RunPocsynth("query --db " + ShellQuote(db) + " --csv");
+    const auto result = RunPocsynth("query --all --db " + ShellQuote(db) + " --csv");
     // Until the run's first commit there is no catalogue to read yet.
     if (!readable && result.status != 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));

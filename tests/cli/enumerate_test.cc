@@ -35,7 +35,7 @@ class EnumerateTest : public ::testing::Test {
   std::string Db(const std::string& name) const { return (dir_ / name).string(); }
 
   std::string Digest(const std::string& db) {
-    const auto result = RunPocsynth("query --db " + ShellQuote(db) + " --csv");
+    const auto result = RunPocsynth("query --all --db " + ShellQuote(db) + " --csv");
     EXPECT_EQ(result.status, 0) << result.err;
     return result.out;
   }
@@ -142,7 +142,7 @@ void InterruptRun(const std::string& db, const std::string& args, const std::str
   const std::string bin = POCSYNTH_BINARY;
   const std::string script =
       "(" + bin + " enumerate --db " + ShellQuote(db) + args + " >/dev/null 2>&1 & pid=$!; " +
-      "for i in $(seq 600); do sleep 0.05; n=$(" + bin + " query --db " + ShellQuote(db) +
+      "for i in $(seq 600); do sleep 0.05; n=$(" + bin + " query --all --db " + ShellQuote(db) +
       " --csv 2>/dev/null | wc -l); [ \"$n\" -gt 1 ] && break; done; kill -" + signal +
       " $pid; wait $pid) 2>/dev/null";
   std::system(script.c_str());

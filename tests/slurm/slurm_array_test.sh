@@ -93,7 +93,7 @@ wait_jobs() {
 
 # 1. The single-process reference.
 "$bin" enumerate --db "$work/single.db" $args >/dev/null
-reference=$("$bin" query --db "$work/single.db" --csv | sha256sum)
+reference=$("$bin" query --all --db "$work/single.db" --csv | sha256sum)
 
 # 2. The array and the merge, through the deploy scripts.
 export POCSYNTH="$bin"
@@ -101,10 +101,10 @@ read -r _ array _ merge < <("$repo/deploy/slurm/submit.sh" "$work/run" "$shards"
 wait_jobs "$array,$merge"
 state=$(scontrol show job "$merge" | grep -oE 'JobState=\S+' | head -1)
 [[ $state == JobState=COMPLETED ]] || { echo "FAIL: merge job $state"; cat "$work"/run/*.out; exit 1; }
-merged=$("$bin" query --db "$work/run/catalogue.db" --csv | sha256sum)
+merged=$("$bin" query --all --db "$work/run/catalogue.db" --csv | sha256sum)
 [[ $merged == "$reference" ]] || { echo "FAIL: merged digest $merged != $reference"; exit 1; }
 for ((i = 0; i < shards; i++)); do
-  rows=$("$bin" query --db "$work/run/shard_${i}_of_${shards}.db" --csv | tail -n +2 | wc -l)
+  rows=$("$bin" query --all --db "$work/run/shard_${i}_of_${shards}.db" --csv | tail -n +2 | wc -l)
   echo "shard $i/$shards: $rows rows"
 done
 echo "ok: merged digest equals the single-process run (${merged%% *})"

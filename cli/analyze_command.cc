@@ -1,0 +1,138 @@
+// The analyze command: picks the mechanism's source, runs the engines, and
+// prints their report, the degenerate geometry and, for a catalogue row,
+// whether the stored result is reproduced.
+#include "cli/analyze_command.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "catalog/catalogue_reader.h"
+#include "catalog/entry_mechanism.h"
+#include "cli/analysis_report.h"
+#include "cli/degenerate_report.h"
+#include "engine/degenerate_geometry.h"
+#include "engine/engine_agreement.h"
+#include "engine/error.h"
+#include "engine/mechanism_json.h"
+#include "engine/mechanism_notation.h"
+#include "engine/mobility.h"
+#include "engine/screw_check.h"
+
+namespace pocsynth::cli {
+
+namespace {
+
+int SourceCount(const AnalyzeOptions& options) {
+  return (options.file.empty() ? 0 : 1) + (options.legs.empty() ? 0 : 1) +
+         (options.mechanism.empty() ? 0 : 1) + (options.db.empty() && !options.id ? 0 : 1);
+}
+
+engine::MechanismSpec SpecFromOptions(const AnalyzeOptions& options,
+                                      std::optional<catalog::CatalogueEntry>& row) {
+  if (SourceCount(options) > 1) {
+    throw InvalidMechanism(
+        "analyze: give one of FILE, --leg, --mechanism or --db with --id, not several");
+  }
+  if (!options.file.empty()) return engine::ReadMechanismFile(options.file);
+  if (!options.mechanism.empty()) {
+    engine::MechanismSpec spec = engine::ParseMechanismNotation(options.mechanism);
+    spec.name = options.name;
+    return spec;
+  }
+  if (!options.db.empty() || options.id) {
+    if (options.db.empty() || !options.id) {
+      throw InvalidMechanism("analyze: --db and --id go together (a catalogue and a row id)");
+    }
+    if (!std::filesystem::exists(options.db)) {
+      throw Error(fmt::format("analyze: {}: no such catalogue", options.db));
+    }
+    catalog::CatalogueReader reader(options.db);
+    row = reader.Entry(*options.id);
+    if (!row) throw Error(fmt::format("analyze: {}: no mechanism with id {}", options.db, *options.id));
+    return catalog::SpecOfEntry(*row);
+  }
+  if (options.legs.empty()) {
+    throw InvalidMechanism("analyze: give FILE, --leg, --mechanism or --db with --id");
+  }
+  std::vector<std::string> chains = options.legs;
+  if (options.leg_count_given) {
+    if (options.leg_count < 1 || options.leg_count > 6) {
+      throw InvalidMechanism("analyze: --legs must be 1..6");
+    }
+    if (chains.size() != 1) {
+      throw InvalidMechanism("analyze: --legs N repeats one --leg; with several --leg, omit it");
+    }
+    chains.assign(options.leg_count, chains[0]);
+  }
+  return engine::SpecFromTexts(chains, options.base, options.platform, options.name);
+}
+
+// The stored row against this analysis: the fields the catalogue keeps.
+struct Reproduction {
+  bool poc = false;      // dof, t, r, loops, overconstraints
+  bool numeric = true;   // the numeric fields, where stored and run here
+};
+
+Reproduction Compare(const catalog::CatalogueEntry& row, const engine::PocResult& poc,
+                     const engine::NumericResult* numeric) {
+  const catalog::MechanismRow& m = row.mechanism;
+  std::vector<int> loops;
+  for (const auto& loop : poc.loops) loops.push_back(loop.xi());
+  Reproduction out;
+  out.poc = m.dof == poc.dof && m.t == poc.t && m.r == poc.r && m.loop_xi == loops &&
+            m.overconstraints() == poc.overconstraints &&
+            static_cast<int>(m.status) == static_cast<int>(poc.status);
+  if (m.numeric && numeric != nullptr) {
+    out.numeric = m.numeric->dof == numeric->dof && m.numeric->t == numeric->t &&
+                  m.numeric->r == numeric->r && m.numeric->full_cycle == numeric->full_cycle &&
+                  m.numeric->agrees == engine::EnginesAgree(poc, *numeric) &&
+                  static_cast<int>(m.numeric->status) == static_cast<int>(numeric->status);
+  }
+  return out;
+}
+
+}  // namespace
+
+int RunAnalyze(const AnalyzeOptions& options) {
+  std::optional<catalog::CatalogueEntry> row;
+  const engine::Mechanism mechanism(SpecFromOptions(options, row));
+  const engine::PocResult poc = engine::AnalyzePoc(mechanism);
+  std::optional<engine::NumericResult> numeric;
+  // A stored row that was checked numerically is compared with a new check.
+  if (options.verify || (row && row->mechanism.numeric)) {
+    numeric = engine::CheckNumerically(mechanism);
+  }
+  const engine::NumericResult* verified = numeric ? &*numeric : nullptr;
+  const engine::DegenerateGeometry degenerate = engine::FindDegenerateGeometry(mechanism);
+  std::optional<Reproduction> reproduced;
+  if (row) reproduced = Compare(*row, poc, verified);
+  if (options.json) {
+    nlohmann::json out = ReportJson(mechanism, poc, verified);
+    out["degenerate"] = DegenerateJson(degenerate);
+    if (row) {
+      out["catalogue"] = {{"db", options.db},
+                          {"id", row->mechanism.id},
+                          {"notation", row->display_notation},
+                          {"reproduced", reproduced->poc && reproduced->numeric}};
+    }
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::string text = ReportText(mechanism, poc, verified);
+  text += DegenerateText(degenerate);
+  if (row) {
+    text += fmt::format("Catalogue {} row {}: {}; stored result {}\n", options.db,
+                        row->mechanism.id, row->display_notation,
+                        reproduced->poc && reproduced->numeric
+                            ? "reproduced"
+                            : (reproduced->poc ? "NOT reproduced (numeric check differs)"
+                                               : "NOT reproduced (POC result differs)"));
+  }
+  std::cout << text;
+  return 0;
+}
+
+}  // namespace pocsynth::cli

@@ -1,0 +1,88 @@
+// Habits of the program: --version, --help with defaults and an example,
+// the plan of an enumeration run on default limits, one-line errors for what
+// the format cannot express.
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/run_command.h"
+
+namespace pocsynth {
+namespace {
+
+using testing::RunPocsynth;
+using testing::ShellQuote;
+
+TEST(ProgramHabits, VersionPrintsTheVersion) {
+  const auto result = RunPocsynth("--version");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_TRUE(std::regex_search(result.out, std::regex("^pocsynth [0-9]+\\.[0-9]+")))
+      << result.out;
+}
+
+TEST(ProgramHabits, EveryHelpShowsDefaultsAndAnExample) {
+  for (const std::string command : {"", "analyze", "enumerate", "query", "merge", "bench"}) {
+    const auto result = RunPocsynth(command + " --help");
+    EXPECT_EQ(result.status, 0) << command;
+    EXPECT_NE(result.out.find("Example:\n  pocsynth "), std::string::npos) << command << result.out;
+  }
+  const auto enumerate = RunPocsynth("enumerate --help").out;
+  EXPECT_NE(enumerate.find("catalogue.db"), std::string::npos) << enumerate;  // --db default
+  EXPECT_NE(enumerate.find("mobile"), std::string::npos) << enumerate;        // --verify default
+  const auto query = RunPocsynth("query --help").out;
+  EXPECT_NE(query.find("default: only mobile rows"), std::string::npos) << query;
+}
+
+TEST(ProgramHabits, EnumerateOnDefaultLimitsSaysWhatItRuns) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("pocsynth_habits_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string db = (dir / "c.db").string();
+  // --legs left at its default (3): the plan comes first, with the counts the
+  // summary reports afterwards.
+  const auto run = RunPocsynth("enumerate --db " + ShellQuote(db) + " --max-joints 2");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::smatch plan;
+  ASSERT_TRUE(std::regex_search(
+      run.out, plan,
+      std::regex("^pocsynth enumerate: --legs 3 --max-joints 2: ([0-9]+) legs of 1..2 joints, "
+                 "([0-9]+) candidates")))
+      << run.out;
+  std::smatch summary;
+  ASSERT_TRUE(std::regex_search(run.out, summary, std::regex("this run: ([0-9]+) candidates")));
+  EXPECT_EQ(plan[2], summary[1]);
+  EXPECT_NE(run.out.find(": " + std::string(plan[1]) + " legs ("), std::string::npos) << run.out;
+  // With both limits given, nothing is announced.
+  const auto quiet = RunPocsynth("enumerate --db " + ShellQuote(db + "2") +
+                                 " --legs 2 --max-joints 2");
+  std::filesystem::remove(db + "2");
+  EXPECT_EQ(quiet.out.find("pocsynth enumerate:"), std::string::npos) << quiet.out;
+}
+
+TEST(ProgramHabits, ParallelogramsAreNamedAsNotSupported) {
+  for (const std::string args : {"analyze --leg P-R-Pa-R", "analyze --mechanism '3-P-R-Pa-R'"}) {
+    const auto result = RunPocsynth(args);
+    EXPECT_EQ(result.status, 2) << args;
+    EXPECT_TRUE(result.out.empty());
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_NE(result.err.find("parallelogram joints ('Pa') are not supported"), std::string::npos)
+        << result.err;
+  }
+}
+
+TEST(ProgramHabits, AnalyzeTakesOneSource) {
+  const auto result = RunPocsynth("analyze --leg R --mechanism 3-R");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_NE(result.err.find("give one of FILE, --leg, --mechanism or --db with --id"),
+            std::string::npos)
+      << result.err;
+}
+
+}  // namespace
+}  // namespace pocsynth

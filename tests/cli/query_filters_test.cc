@@ -1,0 +1,319 @@
+// `pocsynth query` filters, the default hiding, type grouping, and the round
+// trips through `analyze --db --id` and `analyze --mechanism`, on the 3-leg,
+// 4-joint catalogue (built once, a few seconds).
+#include <unistd.h>
+
+#include <algorithm>
+#include <functional>
+#include <tuple>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/chain_notation.h"
+#include "engine/leg_closure.h"
+#include "engine/mechanism.h"
+#include "engine/mechanism_notation.h"
+#include "tests/support/run_command.h"
+
+namespace pocsynth {
+namespace {
+
+using testing::RunPocsynth;
+using testing::ShellQuote;
+
+class QueryFiltersTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                     ("pocsynth_query_filters_" + std::to_string(::getpid())));
+    std::filesystem::remove_all(*dir_);
+    std::filesystem::create_directories(*dir_);
+    const auto run = RunPocsynth("enumerate --db " + ShellQuote(Db()) + " --legs 3 --max-joints 4");
+    ASSERT_EQ(run.status, 0) << run.err;
+    all_ = new nlohmann::json(Query("--all"));
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
+    delete dir_;
+    delete all_;
+  }
+  static std::string Db() { return (*dir_ / "c4.db").string(); }
+  static nlohmann::json Query(const std::string& args) {
+    const auto result = RunPocsynth("query --db " + ShellQuote(Db()) + " " + args + " --json");
+    EXPECT_EQ(result.status, 0) << args << ": " << result.err;
+    return nlohmann::json::parse(result.out);
+  }
+  static std::set<std::int64_t> Ids(const nlohmann::json& rows) {
+    std::set<std::int64_t> ids;
+    for (const auto& row : rows) ids.insert(row["id"].get<std::int64_t>());
+    return ids;
+  }
+  // The row of `all_` with this notation (as query prints it); null if none.
+  static const nlohmann::json* Row(const std::string& notation) {
+    for (const auto& row : *all_) {
+      if (row["notation"] == notation) return &row;
+    }
+    return nullptr;
+  }
+
+  static std::filesystem::path* dir_;
+  static nlohmann::json* all_;
+};
+
+std::filesystem::path* QueryFiltersTest::dir_ = nullptr;
+nlohmann::json* QueryFiltersTest::all_ = nullptr;
+
+// Joint letters of a leg from its closed matrix's diagonal (8 = R, 9 = P).
+std::string Letters(const nlohmann::json& leg) {
+  std::string letters;
+  const auto& m = leg["matrix"];
+  for (std::size_t i = 0; i < m.size(); ++i) letters += m[i][i] == 8 ? 'R' : 'P';
+  return letters;
+}
+
+TEST_F(QueryFiltersTest, DefaultListsOnlyMobileRowsFreeOfDegenerateGeometry) {
+  const auto shown = Query("");
+  ASSERT_GT(shown.size(), 1000u);
+  EXPECT_LT(shown.size(), all_->size());
+  bool rigid_stored = false;
+  for (const auto& row : *all_) rigid_stored |= row["dof"] == 0;
+  EXPECT_TRUE(rigid_stored);
+  for (const auto& row : shown) EXPECT_GT(row["dof"].get<int>(), 0) << row["notation"];
+  // The issue's two examples are stored, flagged by analyze, and hidden.
+  for (const std::string notation : {"3-R-P-P-P", "3-R||R||R, base parallel, platform concurrent"}) {
+    const nlohmann::json* row = Row(notation);
+    ASSERT_NE(row, nullptr) << notation;
+    EXPECT_GT((*row)["dof"].get<int>(), 0) << notation;
+    EXPECT_EQ(Ids(shown).count((*row)["id"].get<std::int64_t>()), 0u) << notation;
+    const auto analysed = RunPocsynth("analyze --json --mechanism " + ShellQuote(notation));
+    ASSERT_EQ(analysed.status, 0) << analysed.err;
+    EXPECT_FALSE(nlohmann::json::parse(analysed.out)["degenerate"].empty()) << notation;
+  }
+  // The planar 3-RRR is shown (stored under the first preset pair that gives
+  // its closure).
+  const nlohmann::json* planar = Row("3-R||R||R, platform parallel");
+  ASSERT_NE(planar, nullptr);
+  EXPECT_EQ(Ids(shown).count((*planar)["id"].get<std::int64_t>()), 1u);
+}
+
+TEST_F(QueryFiltersTest, EachFilterHoldsAndRemovesSomething) {
+  struct Case {
+    std::string args;
+    std::function<bool(const nlohmann::json&)> holds;
+  };
+  const std::vector<Case> cases = {
+      {"--max-overconstraints 0", [](const auto& row) { return row["overconstraints"] <= 0; }},
+      {"--max-joints 3",
+       [](const auto& row) {
+         return std::all_of(row["legs"].begin(), row["legs"].end(),
+                            [](const auto& leg) { return leg["matrix"].size() <= 3; });
+       }},
+      {"--max-prismatic 1",
+       [](const auto& row) {
+         return std::all_of(row["legs"].begin(), row["legs"].end(), [](const auto& leg) {
+           const std::string letters = Letters(leg);
+           return std::count(letters.begin(), letters.end(), 'P') <= 1;
+         });
+       }},
+      {"--leg-type RRRP",
+       [](const auto& row) {
+         return std::all_of(row["legs"].begin(), row["legs"].end(),
+                            [](const auto& leg) { return Letters(leg) == "RRRP"; });
+       }},
+      {"--leg-type RRC",  // C reads as RP
+       [](const auto& row) {
+         return std::all_of(row["legs"].begin(), row["legs"].end(),
+                            [](const auto& leg) { return Letters(leg) == "RRRP"; });
+       }},
+      {"--base coplanar", [](const auto& row) { return row["base"] == "coplanar"; }},
+      {"--platform parallel", [](const auto& row) { return row["platform"] == "parallel"; }},
+  };
+  for (const auto& c : cases) {
+    const auto rows = Query("--all " + c.args);
+    ASSERT_FALSE(rows.empty()) << c.args;
+    EXPECT_LT(rows.size(), all_->size()) << c.args;
+    // The filter keeps exactly the rows of the whole catalogue that satisfy it.
+    std::set<std::int64_t> expected;
+    for (const auto& row : *all_) {
+      if (c.holds(row)) expected.insert(row["id"].get<std::int64_t>());
+    }
+    EXPECT_EQ(Ids(rows), expected) << c.args;
+  }
+}
+
+TEST_F(QueryFiltersTest, FiltersCombineAsTheIntersection) {
+  const std::vector<std::string> parts = {"--poc 3T", "--max-prismatic 1", "--base coplanar",
+                                          "--max-overconstraints 3"};
+  std::set<std::int64_t> expected = Ids(Query(parts[0]));
+  std::string combined = parts[0];
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    std::set<std::int64_t> next;
+    const auto ids = Ids(Query(parts[i]));
+    std::set_intersection(expected.begin(), expected.end(), ids.begin(), ids.end(),
+                          std::inserter(next, next.begin()));
+    expected = next;
+    combined += " " + parts[i];
+  }
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(Ids(Query(combined)), expected);
+  // The limit counts the rows that pass every filter, in the same order.
+  const auto limited = Query(combined + " --limit 2");
+  const auto whole = Query(combined);
+  ASSERT_EQ(limited.size(), std::min<std::size_t>(2, whole.size()));
+  for (std::size_t i = 0; i < limited.size(); ++i) EXPECT_EQ(limited[i]["id"], whole[i]["id"]);
+}
+
+TEST_F(QueryFiltersTest, SimplestFirstIsTheDocumentedOrder) {
+  // Fewest joints, fewest legs, fewest prismatic joints, fewest
+  // overconstraints, agreeing full-cycle rows, general base, general
+  // platform, id (catalog::Order::kSimplestFirst).
+  const auto key = [](const nlohmann::json& row) {
+    int prismatic = 0;
+    for (const auto& leg : row["legs"]) {
+      const std::string letters = Letters(leg);
+      prismatic += static_cast<int>(std::count(letters.begin(), letters.end(), 'P'));
+    }
+    const bool good = row.contains("numeric") && row["numeric"]["agrees"] == true &&
+                      row["numeric"]["full_cycle"] == true;
+    return std::make_tuple(row["joints"].get<int>(), static_cast<int>(row["legs"].size()),
+                           prismatic, row["overconstraints"].get<int>(), good ? 0 : 1,
+                           row["base"] == "general" ? 0 : 1, row["platform"] == "general" ? 0 : 1,
+                           row["id"].get<std::int64_t>());
+  };
+  for (const std::string filter : {"--poc 3T", "--poc 2T1R", "", "--all"}) {
+    const auto rows = Query(filter);
+    ASSERT_GT(rows.size(), 10u) << filter;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      ASSERT_LT(key(rows[i - 1]), key(rows[i])) << filter << ": " << rows[i - 1]["notation"]
+                                                << " before " << rows[i]["notation"];
+    }
+  }
+  // The 3-RRC of the seed paper is among the 3T designs shown.
+  bool rrc = false;
+  for (const auto& row : Query("--poc 3T --legs 3 --leg-type RRRP --base coplanar")) {
+    rrc |= row["legs"][0]["chain"] == "R||R||R||P";
+  }
+  EXPECT_TRUE(rrc);
+}
+
+TEST_F(QueryFiltersTest, GroupByTypeCountsTheRowsOfEachType) {
+  const auto types = Query("--group-by type");
+  const auto rows = Query("");
+  ASSERT_FALSE(types.empty());
+  std::int64_t total = 0;
+  std::set<std::int64_t> row_ids = Ids(rows);
+  for (const auto& type : types) {
+    total += type["count"].get<std::int64_t>();
+    EXPECT_EQ(row_ids.count(type["id"].get<std::int64_t>()), 1u);
+  }
+  EXPECT_EQ(total, static_cast<std::int64_t>(rows.size()));
+  EXPECT_LE(types.size(), rows.size());
+  // The planar 3-RRR (R||R||R legs, 2T1R) and its arrangement variants with
+  // coaxial base or platform joints are one type; by default only the
+  // planar 3-RRR itself is shown.
+  const auto planar_rows = [](const nlohmann::json& rows) {
+    std::vector<const nlohmann::json*> planar;
+    for (const auto& row : rows) {
+      if (row["poc"]["label"] == "2T1R" && row["legs"][0]["chain"] == "R||R||R") {
+        planar.push_back(&row);
+      }
+    }
+    return planar;
+  };
+  EXPECT_EQ(planar_rows(rows).size(), 1u);
+  EXPECT_EQ(planar_rows(types).size(), 1u);
+  const auto every_type = Query("--all --group-by type");
+  const auto every_planar = planar_rows(every_type);
+  ASSERT_EQ(every_planar.size(), 1u);
+  EXPECT_EQ((*every_planar[0])["count"].get<std::size_t>(), planar_rows(*all_).size());
+  EXPECT_GE(planar_rows(*all_).size(), 3u);
+  EXPECT_LT(every_type.size(), all_->size());
+  // A limit counts types.
+  EXPECT_EQ(Query("--group-by type --limit 3").size(), 3u);
+}
+
+TEST_F(QueryFiltersTest, TwentyRandomRowsReanalysedByIdAndByNotation) {
+  std::mt19937 random(20261213);
+  std::uniform_int_distribution<std::size_t> pick(0, all_->size() - 1);
+  for (int n = 0; n < 20; ++n) {
+    const auto& row = (*all_)[pick(random)];
+    const std::string notation = row["notation"];
+    const auto by_id = RunPocsynth("analyze --json --db " + ShellQuote(Db()) + " --id " +
+                                   std::to_string(row["id"].get<std::int64_t>()));
+    ASSERT_EQ(by_id.status, 0) << notation << ": " << by_id.err;
+    const auto by_notation =
+        RunPocsynth("analyze --json --verify --mechanism " + ShellQuote(notation));
+    ASSERT_EQ(by_notation.status, 0) << notation << ": " << by_notation.err;
+    const auto id_json = nlohmann::json::parse(by_id.out);
+    const auto text_json = nlohmann::json::parse(by_notation.out);
+    EXPECT_EQ(id_json["catalogue"]["reproduced"], true) << notation;
+    for (const auto* analysed : {&id_json, &text_json}) {
+      EXPECT_EQ((*analysed)["dof"], row["dof"]) << notation;
+      EXPECT_EQ((*analysed)["poc"]["label"], row["poc"]["label"]) << notation;
+      EXPECT_EQ((*analysed)["overconstraints"], row["overconstraints"]) << notation;
+      std::vector<int> loops;
+      for (const auto& loop : (*analysed)["loops"]) loops.push_back(loop["xi"]);
+      EXPECT_EQ(nlohmann::json(loops), row["loops"]) << notation;
+      ASSERT_EQ((*analysed)["legs"].size(), row["legs"].size()) << notation;
+      for (std::size_t l = 0; l < row["legs"].size(); ++l) {
+        EXPECT_EQ((*analysed)["legs"][l]["matrix"], row["legs"][l]["matrix"]) << notation;
+      }
+      if (row.contains("numeric")) {
+        EXPECT_EQ((*analysed)["numeric"]["dof"], row["numeric"]["dof"]) << notation;
+        EXPECT_EQ((*analysed)["numeric"]["agrees"], row["numeric"]["agrees"]) << notation;
+        EXPECT_EQ((*analysed)["numeric"]["verdict"], row["numeric"]["verdict"]) << notation;
+      }
+    }
+    EXPECT_EQ(id_json["degenerate"], text_json["degenerate"]) << notation;
+  }
+}
+
+TEST_F(QueryFiltersTest, QueryAndAnalyzeUseTheSameVerdictWords) {
+  // Rows of each verdict the catalogue holds: the words of `query` are the
+  // words `analyze --db --id` prints for the same row.
+  std::map<std::string, int> checked;
+  for (const auto& row : *all_) {
+    if (!row.contains("numeric")) continue;
+    const std::string verdict = row["numeric"]["verdict"];
+    if (checked[verdict] >= 2) continue;
+    const auto text = RunPocsynth("analyze --db " + ShellQuote(Db()) + " --id " +
+                                  std::to_string(row["id"].get<std::int64_t>()));
+    ASSERT_EQ(text.status, 0) << text.err;
+    std::string words = verdict;
+    words[0] = 'E';
+    EXPECT_NE(text.out.find(words), std::string::npos) << row["notation"] << "\n" << text.out;
+    EXPECT_EQ(text.out.find("DISAGREE") != std::string::npos, verdict == "engines DISAGREE")
+        << text.out;
+    ++checked[verdict];
+  }
+  EXPECT_EQ(checked["engines agree"], 2);
+  EXPECT_EQ(checked["engines not compared"], 2);  // no generic geometry
+  // query's own text: no DISAGREE where the engines were not compared.
+  const auto plain = RunPocsynth("query --all --db " + ShellQuote(Db()));
+  ASSERT_EQ(plain.status, 0);
+  EXPECT_EQ(plain.out.find("DISAGREE"), std::string::npos);
+  EXPECT_NE(plain.out.find("engines not compared: the relations do not fix a generic geometry"),
+            std::string::npos);
+}
+
+TEST_F(QueryFiltersTest, BadFilterValuesAreOneLineErrors) {
+  for (const std::string args :
+       {"--leg-type RXP", "--base round", "--group-by legs", "--max-joints -1"}) {
+    const auto result = RunPocsynth("query --db " + ShellQuote(Db()) + " " + args);
+    EXPECT_EQ(result.status, 2) << args;
+    EXPECT_TRUE(result.out.empty()) << args;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  }
+  const auto missing = RunPocsynth("analyze --db " + ShellQuote(Db()) + " --id 99999999");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("no mechanism with id 99999999"), std::string::npos) << missing.err;
+}
+
+}  // namespace
+}  // namespace pocsynth
