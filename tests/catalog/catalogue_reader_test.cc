@@ -117,7 +117,10 @@ TEST_F(CatalogueReaderTest, FullListingByIdOrSimplestFirst) {
   Filter by_id;
   by_id.order = Order::kId;
   EXPECT_EQ(QueryIds(by_id), (Ids{1, 2, 3, 4, 5, 6, 7, 8}));
-  EXPECT_EQ(QueryIds(Filter{}), (Ids{3, 7, 4, 6, 8, 1, 2, 5}));
+  // 4, 6, 8 share joints, legs and prismatic joints: 4 has the fewest
+  // overconstraints (5); 6 and 8 have 6 each, and 8's general base comes
+  // before 6's parallel one.
+  EXPECT_EQ(QueryIds(Filter{}), (Ids{3, 7, 4, 8, 6, 1, 2, 5}));
 }
 
 TEST_F(CatalogueReaderTest, EntriesCarryLegsNotationAndLabel) {

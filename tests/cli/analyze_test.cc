@@ -72,7 +72,9 @@ TEST(AnalyzeCommand, HumanReportNamesDofPocLegsLoopsAndOverconstraints) {
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_NE(result.out.find("DOF: 3"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("1T2R: t || L4.J3; r || L4.J1, L4.J2"), std::string::npos) << result.out;
-  EXPECT_NE(result.out.find("leg 4: R_|_R_|_P"), std::string::npos) << result.out;
+  // Chains print with U, S, C where the closed relations allow.
+  EXPECT_NE(result.out.find("leg 1: U-P-S"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("leg 4: U_|_P"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("loop 3: xi = 6"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("Overconstraints: 0"), std::string::npos) << result.out;
 }

@@ -193,7 +193,10 @@ TEST_F(EnumerateTest, StoredNotationReproducesTheStoredResultInAnalyze) {
 TEST_F(EnumerateTest, QueryJsonHasTheContractKeys) {
   const std::string db = Db("c.db");
   ASSERT_EQ(RunPocsynth("enumerate --db " + ShellQuote(db) + " --legs 3 --max-joints 3").status, 0);
-  const auto rows = Query(db, "--poc 3T --limit 3");
+  // --all: with legs of up to 3 joints every 3T row is a P-P-P variant,
+  // which the default listing hides (legs of prismatic joints only).
+  EXPECT_TRUE(Query(db, "--poc 3T").empty());
+  const auto rows = Query(db, "--all --poc 3T --limit 3");
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows) {
     for (const char* key : {"id", "dof", "poc", "base", "platform", "notation", "legs"}) {

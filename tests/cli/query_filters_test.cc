@@ -1,12 +1,15 @@
 // `pocsynth query` filters, the default hiding, type grouping, and the round
 // trips through `analyze --db --id` and `analyze --mechanism`, on the 3-leg,
-// 4-joint catalogue (built once, a few seconds).
+// 4-joint catalogue (built once per pocsynth binary, a few seconds).
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <functional>
 #include <tuple>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <set>
@@ -30,16 +33,39 @@ using testing::ShellQuote;
 class QueryFiltersTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
-                                     ("pocsynth_query_filters_" + std::to_string(::getpid())));
-    std::filesystem::remove_all(*dir_);
+    // One catalogue per pocsynth binary, shared by the test processes that
+    // ctest starts (one per test): built under a lock next to the binary,
+    // stamped with the binary's size and time, rebuilt when they change.
+    dir_ = new std::filesystem::path(std::filesystem::path(POCSYNTH_BINARY).parent_path() /
+                                     "query_filters_catalogue");
     std::filesystem::create_directories(*dir_);
-    const auto run = RunPocsynth("enumerate --db " + ShellQuote(Db()) + " --legs 3 --max-joints 4");
-    ASSERT_EQ(run.status, 0) << run.err;
+    const auto binary = std::filesystem::path(POCSYNTH_BINARY);
+    const std::string stamp =
+        std::to_string(std::filesystem::file_size(binary)) + " " +
+        std::to_string(std::filesystem::last_write_time(binary).time_since_epoch().count());
+    const int lock = ::open((*dir_ / "lock").c_str(), O_CREAT | O_RDWR, 0644);
+    ASSERT_GE(lock, 0);
+    ::flock(lock, LOCK_EX);
+    std::string stored;
+    {
+      std::ifstream in(*dir_ / "stamp");
+      std::getline(in, stored);
+    }
+    if (stored != stamp || !std::filesystem::exists(Db())) {
+      for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(Db() + suffix);
+      const auto run =
+          RunPocsynth("enumerate --db " + ShellQuote(Db()) + " --legs 3 --max-joints 4");
+      if (run.status == 0) std::ofstream(*dir_ / "stamp") << stamp << "\n";
+      ::flock(lock, LOCK_UN);
+      ::close(lock);
+      ASSERT_EQ(run.status, 0) << run.err;
+    } else {
+      ::flock(lock, LOCK_UN);
+      ::close(lock);
+    }
     all_ = new nlohmann::json(Query("--all"));
   }
   static void TearDownTestSuite() {
-    std::filesystem::remove_all(*dir_);
     delete dir_;
     delete all_;
   }
