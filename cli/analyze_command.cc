@@ -3,6 +3,7 @@
 // whether the stored result is reproduced.
 #include "cli/analyze_command.h"
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
@@ -56,6 +57,23 @@ engine::MechanismSpec SpecFromOptions(const AnalyzeOptions& options,
   }
   if (options.legs.empty()) {
     throw InvalidMechanism("analyze: give FILE, --leg, --mechanism or --db with --id");
+  }
+  // A query row pasted into --leg (cli-contract.md: "pasted into analyze
+  // --leg"): a leg count, '+' or a ", base"/", platform" part make it a
+  // mechanism notation; a chain starts with a letter and a matrix with '['.
+  const std::string& first = options.legs.front();
+  const bool notation = options.legs.size() == 1 && !first.empty() && first.front() != '[' &&
+                        (std::isdigit(static_cast<unsigned char>(first.front())) ||
+                         first.find_first_of(",+") != std::string::npos);
+  if (notation) {
+    if (options.leg_count_given || options.base != "general" || options.platform != "general") {
+      throw InvalidMechanism(
+          "analyze: --leg holds a whole mechanism notation; give its legs and presets there, "
+          "without --legs, --base or --platform");
+    }
+    engine::MechanismSpec spec = engine::ParseMechanismNotation(first);
+    spec.name = options.name;
+    return spec;
   }
   std::vector<std::string> chains = options.legs;
   if (options.leg_count_given) {

@@ -227,6 +227,18 @@ TEST_F(EnumerateTest, TargetDrivenSynthesisFindsTheTricept) {
       found = true;
       EXPECT_EQ(row["dof"], 3);
       EXPECT_EQ(row["numeric"]["agrees"], true);
+      // The mixed-leg notation pastes back, and the row analyses again.
+      EXPECT_EQ(std::string(row["notation"]).rfind("U-P-S x3 + U_|_P", 0), 0u) << row["notation"];
+      for (const std::string& args :
+           {"--mechanism " + ShellQuote(row["notation"]),
+            "--db " + ShellQuote(db) + " --id " + std::to_string(row["id"].get<int>())}) {
+        const auto again = RunPocsynth("analyze --json " + args);
+        ASSERT_EQ(again.status, 0) << args << ": " << again.err;
+        const auto analysed = nlohmann::json::parse(again.out);
+        EXPECT_EQ(analysed["dof"], 3) << args;
+        EXPECT_EQ(analysed["poc"]["label"], "1T2R") << args;
+        EXPECT_EQ(analysed["loops"].size(), 3u) << args;
+      }
     }
     // Every mixed row is 1T2R by the POC rules (the query's filter).
     EXPECT_EQ(row["poc"]["label"], "1T2R");

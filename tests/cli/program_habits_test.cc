@@ -76,6 +76,22 @@ TEST(ProgramHabits, ParallelogramsAreNamedAsNotSupported) {
   }
 }
 
+TEST(ProgramHabits, AQueryRowPastedIntoLegIsItsNotation) {
+  for (const std::string notation :
+       {"3-R||R||R||P, base coplanar", "R_|_R-P-R*R*R x3 + R_|_R_|_P", "U-P-S x3 + U_|_P"}) {
+    const auto pasted = RunPocsynth("analyze --json --leg " + ShellQuote(notation));
+    const auto given = RunPocsynth("analyze --json --mechanism " + ShellQuote(notation));
+    ASSERT_EQ(pasted.status, 0) << notation << ": " << pasted.err;
+    ASSERT_EQ(given.status, 0) << notation << ": " << given.err;
+    EXPECT_EQ(pasted.out, given.out) << notation;
+  }
+  const auto tricept = RunPocsynth("analyze --json --leg " + ShellQuote("U-P-S x3 + U_|_P"));
+  EXPECT_NE(tricept.out.find("\"label\": \"1T2R\""), std::string::npos) << tricept.out;
+  const auto both = RunPocsynth("analyze --leg " + ShellQuote("3-U-P-S") + " --base coplanar");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("whole mechanism notation"), std::string::npos) << both.err;
+}
+
 TEST(ProgramHabits, AnalyzeTakesOneSource) {
   const auto result = RunPocsynth("analyze --leg R --mechanism 3-R");
   EXPECT_EQ(result.status, 2);
