@@ -87,6 +87,7 @@ std::int64_t PackMotionCode(const MechanismRow& row) {
   code |= std::int64_t{(m.instantaneous_t - row.t) & 3} << bits::kInstantaneousT;
   code |= std::int64_t{(m.instantaneous_r - row.r) & 3} << bits::kInstantaneousR;
   code |= std::int64_t{m.internal_dof} << bits::kInternalDof;
+  if (row.numeric) code |= std::int64_t{row.numeric->compared} << bits::kCompared;
   return code;
 }
 
@@ -99,6 +100,7 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   m.instantaneous_t = static_cast<int>((row.t + Field(motion, bits::kInstantaneousT, 2)) & 3);
   m.instantaneous_r = static_cast<int>((row.r + Field(motion, bits::kInstantaneousR, 2)) & 3);
   m.internal_dof = static_cast<int>(Field(motion, bits::kInternalDof, 5));
+  if (row.numeric) row.numeric->compared = Field(motion, bits::kCompared, 1) != 0;
 }
 
 int UnpackMechanismCode(std::int64_t code, MechanismRow& row) {

@@ -45,6 +45,7 @@ inline constexpr int kInstantaneousDof = 3;    // 5 bits, minus dof, mod 32
 inline constexpr int kInstantaneousT = 8;      // 2 bits, minus t, mod 4
 inline constexpr int kInstantaneousR = 10;     // 2 bits, minus r, mod 4
 inline constexpr int kInternalDof = 12;        // 5 bits
+inline constexpr int kCompared = 17;           // 1 bit, numeric check rows only
 }  // namespace motion_bits
 
 /// mechanisms.motion of `row` (its mobility and finite dof, t, r). Throws

@@ -54,6 +54,7 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
     numeric.r = item.numeric_r;
     numeric.full_cycle = item.full_cycle;
     numeric.agrees = item.agrees;
+    numeric.compared = item.compared;
     numeric.status = static_cast<catalog::NumericStatus>(item.numeric_status);
     row.numeric = numeric;
   }

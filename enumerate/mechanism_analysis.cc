@@ -100,6 +100,7 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
       out.full_cycle = numeric.full_cycle;
       out.numeric_status = numeric.status;
       out.agrees = engine::EnginesAgree(poc, numeric);
+      out.compared = engine::EnginesComparable(poc, numeric);
     }
   } catch (const InvalidMechanism&) {
     out.outcome = Outcome::kInvalid;

@@ -71,6 +71,7 @@ struct AnalysedItem {
   int numeric_r = 0;
   bool full_cycle = false;
   bool agrees = false;
+  bool compared = false;  ///< engine::EnginesComparable
   engine::NumericStatus numeric_status = engine::NumericStatus::kOk;
 };
 

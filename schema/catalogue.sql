@@ -117,6 +117,8 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --   bits  8-9   (instantaneous t - t) mod 4        reference configuration
 --   bits 10-11  (instantaneous r - r) mod 4
 --   bits 12-16  internal dof    leg motions with the platform held still
+--   bit  17     compared        the two routes decided comparable finite
+--                               results (numeric check rows; else 0)
 --
 -- poc_key is the only generated column: SQLite computes every generated
 -- column of a row on INSERT, and the other fields would triple the cost
@@ -194,7 +196,8 @@ SELECT id, leg_ref,
   (((code >> 11) & 3) + ((motion >> 8) & 3)) & 3 AS instantaneous_t,
   (((code >> 9) & 3) + ((motion >> 10) & 3)) & 3 AS instantaneous_r,
   (motion >> 12) & 31 AS internal_dof,
-  (motion >> 2) & 1 AS pure
+  (motion >> 2) & 1 AS pure,
+  CASE WHEN (code >> 26) & 1 THEN (motion >> 17) & 1 END AS compared
 FROM mechanisms;
 
 -- Every (mechanism, position, leg) triple, position 1 = leg 1: join it with
@@ -228,7 +231,7 @@ SELECT m.id,
        m.numeric_dof, m.numeric_t, m.numeric_r, m.full_cycle, m.agrees,
        ns.name AS numeric_status, m.poc_key,
        mc.name AS mobility_class, m.instantaneous_dof, m.instantaneous_t,
-       m.instantaneous_r, m.internal_dof, m.pure
+       m.instantaneous_r, m.internal_dof, m.pure, m.compared
 FROM mechanisms_unpacked AS m
 LEFT JOIN legs AS l ON l.id = m.leg_ref
 LEFT JOIN leg_sets AS s ON s.id = -m.leg_ref

@@ -35,7 +35,7 @@ class EnumerateTest : public ::testing::Test {
   std::string Db(const std::string& name) const { return (dir_ / name).string(); }
 
   std::string Digest(const std::string& db) {
-    const auto result = RunPocsynth("query --db " + ShellQuote(db) + " --csv");
+    const auto result = RunPocsynth("query --all --db " + ShellQuote(db) + " --csv");
     EXPECT_EQ(result.status, 0) << result.err;
     return result.out;
   }
@@ -142,7 +142,7 @@ void InterruptRun(const std::string& db, const std::string& args, const std::str
   const std::string bin = POCSYNTH_BINARY;
   const std::string script =
       "(" + bin + " enumerate --db " + ShellQuote(db) + args + " >/dev/null 2>&1 & pid=$!; " +
-      "for i in $(seq 600); do sleep 0.05; n=$(" + bin + " query --db " + ShellQuote(db) +
+      "for i in $(seq 600); do sleep 0.05; n=$(" + bin + " query --all --db " + ShellQuote(db) +
       " --csv 2>/dev/null | wc -l); [ \"$n\" -gt 1 ] && break; done; kill -" + signal +
       " $pid; wait $pid) 2>/dev/null";
   std::system(script.c_str());
@@ -193,7 +193,10 @@ TEST_F(EnumerateTest, StoredNotationReproducesTheStoredResultInAnalyze) {
 TEST_F(EnumerateTest, QueryJsonHasTheContractKeys) {
   const std::string db = Db("c.db");
   ASSERT_EQ(RunPocsynth("enumerate --db " + ShellQuote(db) + " --legs 3 --max-joints 3").status, 0);
-  const auto rows = Query(db, "--poc 3T --limit 3");
+  // --all: with legs of up to 3 joints every 3T row is a P-P-P variant,
+  // which the default listing hides (legs of prismatic joints only).
+  EXPECT_TRUE(Query(db, "--poc 3T").empty());
+  const auto rows = Query(db, "--all --poc 3T --limit 3");
   ASSERT_EQ(rows.size(), 3u);
   for (const auto& row : rows) {
     for (const char* key : {"id", "dof", "poc", "base", "platform", "notation", "legs"}) {
@@ -224,6 +227,18 @@ TEST_F(EnumerateTest, TargetDrivenSynthesisFindsTheTricept) {
       found = true;
       EXPECT_EQ(row["dof"], 3);
       EXPECT_EQ(row["numeric"]["agrees"], true);
+      // The mixed-leg notation pastes back, and the row analyses again.
+      EXPECT_EQ(std::string(row["notation"]).rfind("U-P-S x3 + U_|_P", 0), 0u) << row["notation"];
+      for (const std::string& args :
+           {"--mechanism " + ShellQuote(row["notation"]),
+            "--db " + ShellQuote(db) + " --id " + std::to_string(row["id"].get<int>())}) {
+        const auto again = RunPocsynth("analyze --json " + args);
+        ASSERT_EQ(again.status, 0) << args << ": " << again.err;
+        const auto analysed = nlohmann::json::parse(again.out);
+        EXPECT_EQ(analysed["dof"], 3) << args;
+        EXPECT_EQ(analysed["poc"]["label"], "1T2R") << args;
+        EXPECT_EQ(analysed["loops"].size(), 3u) << args;
+      }
     }
     // Every mixed row is 1T2R by the POC rules (the query's filter).
     EXPECT_EQ(row["poc"]["label"], "1T2R");
