@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "engine/random.h"
 #include "engine/screw_check.h"
 #include "engine/second_order.h"
+#include "engine/twist_space.h"
 
 namespace pocsynth::engine {
 
@@ -128,6 +130,49 @@ FirstOrder FirstOrderAt(const std::vector<LegTwists>& twists,
   const int f1 = static_cast<int>(twists[0].cols());
   PlatformMotion(twists[0] * out.kernel.topRows(f1), out);
   return out;
+}
+
+// The first order at q0 when the POC engine has decided it already (its DOF,
+// t, r and orthonormal platform twist basis on the same realisation): the
+// kernel and the complement of the range from two column-pivoted QR
+// decompositions with the known rank, a fraction of an SVD's cost.
+FirstOrder FirstOrderKnown(const std::vector<LegTwists>& twists, int total, int dof,
+                           const BasisMatrix& platform, int t, int r) {
+  FirstOrder out;
+  out.dof = dof;
+  out.t = t;
+  out.r = r;
+  out.platform = platform;
+  if (twists.size() == 1) {
+    out.kernel = JointMatrix::Identity(total, total);
+    out.left_null = ResidualBasis(0, 0);
+    return out;
+  }
+  const ClosureMatrix jacobian = ClosureJacobian(twists, total);
+  const int rows = static_cast<int>(jacobian.rows());
+  const int rank = total - dof;
+  const Eigen::ColPivHouseholderQR<ClosureMatrix> range(jacobian);
+  const ResidualBasis q_range = range.householderQ();
+  out.left_null = q_range.rightCols(rows - rank);
+  const JointMatrix transposed = jacobian.transpose();
+  const Eigen::ColPivHouseholderQR<JointMatrix> rows_qr(transposed);
+  const JointMatrix q_rows = rows_qr.householderQ();
+  out.kernel = q_rows.rightCols(dof);
+  if (rank > 0) {
+    out.smallest_kept = std::abs(range.matrixQR()(rank - 1, rank - 1));
+  }
+  return out;
+}
+
+// The platform twists at a configuration of a regular motion: the
+// intersection of the legs' twist spaces (J_1 q_1 = ... = J_k q_k), by the
+// POC engine's allocation-light algebra.
+BasisMatrix PlatformTwistsAt(const std::vector<LegTwists>& twists) {
+  TwistSpace platform = TwistSpace::Span(twists[0]);
+  for (std::size_t l = 1; l < twists.size(); ++l) {
+    platform = TwistSpace::Intersect(platform, TwistSpace::Span(twists[l]));
+  }
+  return platform.basis();
 }
 
 // Closed under the bracket: [s_a, s_b] in span(S) for every pair. A platform
@@ -428,9 +473,8 @@ bool RegularMotionIsPure(const LoopKinematics& kinematics,
   q *= options.radius / q.norm();
   LoopState state;
   if (!kinematics.Project(q, state)) return false;
-  const FirstOrder nearby = FirstOrderAt(state.twists, kinematics.total());
-  return nearby.clear && nearby.platform_clear && nearby.dof == dof &&
-         SameSpace(platform, nearby.platform);
+  (void)dof;
+  return SameSpace(platform, PlatformTwistsAt(state.twists));
 }
 
 }  // namespace
@@ -461,11 +505,24 @@ const char* FiniteMethodName(FiniteMethod method) {
   return "?";
 }
 
+namespace {
+
+FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first,
+                       const FiniteOptions& options);
+
+}  // namespace
+
 FiniteMobility AnalyseFiniteMobility(const Mechanism& mechanism,
                                      const Realisation& realisation,
                                      const FiniteOptions& options) {
   const LoopKinematics kinematics(mechanism, realisation);
-  const FirstOrder first = FirstOrderAt(kinematics.home(), kinematics.total());
+  return Analyse(kinematics, FirstOrderAt(kinematics.home(), kinematics.total()), options);
+}
+
+namespace {
+
+FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first,
+                       const FiniteOptions& options) {
   FiniteMobility out;
   SetInstantaneous(first, out);
   if (!first.clear || !first.platform_clear) {
@@ -503,6 +560,8 @@ FiniteMobility AnalyseFiniteMobility(const Mechanism& mechanism,
   return finite;
 }
 
+}  // namespace
+
 FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
                                    const Realisation& realisation,
                                    int dof,
@@ -513,7 +572,10 @@ FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
                                    const FiniteOptions& options) {
   FiniteMobility out;
   if (dof > 0 && overconstraints > 0) {
-    out = AnalyseFiniteMobility(mechanism, realisation, options);
+    const LoopKinematics kinematics(mechanism, realisation);
+    out = Analyse(kinematics,
+                  FirstOrderKnown(kinematics.home(), kinematics.total(), dof, platform, t, r),
+                  options);
     if (out.mobility_class == MobilityClass::kRegular && out.decided) {
       out.dof = dof;
       out.t = t;
