@@ -104,6 +104,11 @@ QuerySql BuildQuery(const Filter& filter) {
     query.values.push_back(std::int64_t{*filter.dof});
   }
   if (filter.mobile_only) terms.push_back("((code >> 13) & 31) > 0");
+  // mechanisms.motion, bits of row_codec.h's motion_bits.
+  if (filter.regular_only) {
+    terms.push_back(fmt::format("((motion >> {}) & 3) = 0", motion_bits::kClass));
+  }
+  if (filter.pure_only) terms.push_back(fmt::format("((motion >> {}) & 1) = 1", motion_bits::kPure));
   if (filter.max_overconstraints) {
     terms.push_back(std::string(kOverconstraintsSql) + " <= ?");
     query.values.push_back(std::int64_t{*filter.max_overconstraints});

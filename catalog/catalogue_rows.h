@@ -166,8 +166,12 @@ struct Filter {
   std::optional<std::string> leg_type;
   std::optional<engine::ArrangementPreset> base;      ///< a preset, not kMatrix
   std::optional<engine::ArrangementPreset> platform;  ///< a preset, not kMatrix
-  /// Only rows with DOF > 0 (POC rules).
+  /// Only rows with a finite DOF > 0.
   bool mobile_only = false;
+  /// Only rows whose reference configuration is regular (mobility class).
+  bool regular_only = false;
+  /// Only rows whose platform motion is a displacement subgroup.
+  bool pure_only = false;
   /// Only rows free of degenerate geometry (engine::FindDegenerateGeometry,
   /// computed from the stored legs and presets while reading: no column
   /// holds it).

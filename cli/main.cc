@@ -104,7 +104,10 @@ int main(int argc, char** argv) {
   query_cmd->add_option("--base", query.base, "base preset, e.g. coplanar (empty: any)");
   query_cmd->add_option("--platform", query.platform, "platform preset (empty: any)");
   query_cmd->add_flag("--all", query.all,
-                      "every stored row (default: only mobile rows free of degenerate geometry)");
+                      "every stored row (default: only mobile, regular rows free of degenerate "
+                      "geometry)");
+  query_cmd->add_flag("--pure", query.pure,
+                      "only rows whose platform motion is a displacement subgroup (pure)");
   query_cmd->add_option("--group-by", query.group_by,
                         "type: one line per type with its count and first id (empty: rows)");
   query_cmd->add_option("--limit", query.limit, "at most this many rows or types (default: all)");

@@ -146,6 +146,8 @@ catalog::Filter FilterOf(const QueryOptions& options) {
   filter.base = PresetOption(options.base, "--base");
   filter.platform = PresetOption(options.platform, "--platform");
   filter.mobile_only = !options.all;
+  filter.regular_only = !options.all;
+  filter.pure_only = options.pure;
   filter.hide_degenerate = !options.all;
   if (options.limit) filter.limit = *options.limit;
   return filter;
@@ -245,8 +247,8 @@ int RunQuery(const QueryOptions& options) {
     ++count;
   });
   std::cout << fmt::format("{} mechanisms{}\n", count,
-                           options.all ? "" : " (mobile, free of degenerate geometry; --all "
-                                              "shows every stored row)");
+                           options.all ? "" : " (mobile, regular, free of degenerate geometry; "
+                                              "--all shows every stored row)");
   return 0;
 }
 

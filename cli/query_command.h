@@ -21,6 +21,7 @@ struct QueryOptions {
   std::string platform;
   /// Every stored row; else only mobile rows free of degenerate geometry.
   bool all = false;
+  bool pure = false;  ///< only rows whose platform motion is a displacement subgroup
   std::string group_by;  ///< "type" or empty
   std::optional<long long> limit;
   bool json = false;

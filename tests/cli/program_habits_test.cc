@@ -35,7 +35,7 @@ TEST(ProgramHabits, EveryHelpShowsDefaultsAndAnExample) {
   EXPECT_NE(enumerate.find("catalogue.db"), std::string::npos) << enumerate;  // --db default
   EXPECT_NE(enumerate.find("mobile"), std::string::npos) << enumerate;        // --verify default
   const auto query = RunPocsynth("query --help").out;
-  EXPECT_NE(query.find("default: only mobile rows"), std::string::npos) << query;
+  EXPECT_NE(query.find("default: only mobile, regular rows"), std::string::npos) << query;
 }
 
 TEST(ProgramHabits, EnumerateOnDefaultLimitsSaysWhatItRuns) {

@@ -128,6 +128,37 @@ TEST_F(QueryFiltersTest, DefaultListsOnlyMobileRowsFreeOfDegenerateGeometry) {
   EXPECT_EQ(Ids(shown).count((*planar)["id"].get<std::int64_t>()), 1u);
 }
 
+TEST_F(QueryFiltersTest, DefaultHidesRowsThatAreNotRegular) {
+  // Shaky rows are stored (v1 stored them as mobile) and hidden by default.
+  const auto shown = Query("");
+  const std::set<std::int64_t> shown_ids = Ids(shown);
+  int shaky = 0;
+  for (const auto& row : *all_) {
+    if (row["mobility"]["class"] == "regular") continue;
+    ++shaky;
+    EXPECT_EQ(shown_ids.count(row["id"].get<std::int64_t>()), 0u) << row["notation"];
+  }
+  EXPECT_GT(shaky, 100);
+  for (const auto& row : shown) EXPECT_EQ(row["mobility"]["class"], "regular") << row["notation"];
+}
+
+TEST_F(QueryFiltersTest, PureKeepsDisplacementSubgroupsOnly) {
+  const auto pure = Query("--pure --all");
+  ASSERT_GT(pure.size(), 100u);
+  for (const auto& row : pure) EXPECT_TRUE(row["mobility"]["pure"].get<bool>()) << row["notation"];
+  std::size_t stored_pure = 0;
+  for (const auto& row : *all_) stored_pure += row["mobility"]["pure"].get<bool>();
+  EXPECT_EQ(pure.size(), stored_pure);
+  // The planar 3-RRR moves in the planar subgroup: pure; the 3-RPS-like
+  // 1T2R rows are not.
+  const nlohmann::json* planar = Row("3-R||R||R, platform parallel");
+  ASSERT_NE(planar, nullptr);
+  EXPECT_EQ(Ids(pure).count((*planar)["id"].get<std::int64_t>()), 1u);
+  for (const auto& row : Query("--pure --poc 1T2R --all")) {
+    ADD_FAILURE() << "a pure 1T2R row: " << row["notation"];  // no 1T2R subgroup exists
+  }
+}
+
 TEST_F(QueryFiltersTest, EachFilterHoldsAndRemovesSomething) {
   struct Case {
     std::string args;
