@@ -19,6 +19,23 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(TBB REQUIRED)
+# Optional: the test that loads exported MJCF models in MuJoCo (Debian 12
+# libmujoco-dev); without it that test is not built.
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  # Debian 12's package exports /usr/include/libqhull_r/ (from libqhull-dev,
+  # not a dependency), which MuJoCo's public headers never include: keep only
+  # the include directories that exist, or CMake refuses the target.
+  get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(mujoco_existing_includes "")
+  foreach(dir IN LISTS mujoco_includes)
+    if(EXISTS "${dir}")
+      list(APPEND mujoco_existing_includes "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_includes}")
+endif()
 
 add_library(pocsynth_warnings INTERFACE)
 target_compile_options(pocsynth_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -33,6 +50,8 @@ endif()
 
 add_subdirectory(engine)
 if(POCSYNTH_BUILD_PROGRAM)
+  add_subdirectory(draw)
+  add_subdirectory(mjcf)
   add_subdirectory(catalog)
   add_subdirectory(enumerate)
   add_subdirectory(cli)

@@ -6,6 +6,12 @@ target_link_libraries(pocsynth_cli_report
 
 add_library(pocsynth_cli_commands
   enumerate_command.cc
+  mechanism_input.cc
+  geometry_json.cc
+  drawing_caption.cc
+  draw_command.cc
+  export_command.cc
+  report_command.cc
   query_command.cc
   merge_command.cc
   bench_command.cc
@@ -14,7 +20,8 @@ add_library(pocsynth_cli_commands
   program_version.cc)
 target_compile_definitions(pocsynth_cli_commands PRIVATE POCSYNTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pocsynth_cli_commands
-  PUBLIC pocsynth_enumerate pocsynth_catalog nlohmann_json::nlohmann_json
+  PUBLIC pocsynth_enumerate pocsynth_catalog pocsynth_draw pocsynth_mjcf
+         nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE TBB::tbb pocsynth_warnings)
 
 add_executable(pocsynth main.cc)

@@ -10,10 +10,15 @@
 
 #include "cli/analysis_report.h"
 #include "cli/bench_command.h"
+#include "cli/draw_command.h"
+#include "cli/export_command.h"
+#include "cli/geometry_json.h"
 #include "cli/enumerate_command.h"
 #include "cli/merge_command.h"
 #include "cli/query_command.h"
+#include "cli/report_command.h"
 #include "engine/error.h"
+#include "engine/mechanism_geometry.h"
 #include "engine/mechanism_json.h"
 #include "engine/mobility.h"
 #include "engine/screw_check.h"
@@ -62,7 +67,9 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (options.verify) numeric = engine::CheckNumerically(mechanism);
   const engine::NumericResult* verified = numeric ? &*numeric : nullptr;
   if (options.json) {
-    std::cout << cli::ReportJson(mechanism, poc, verified).dump(2) << "\n";
+    nlohmann::json report = cli::ReportJson(mechanism, poc, verified);
+    report["geometry"] = cli::GeometryJson(mechanism, engine::DisplayRealisation(mechanism));
+    std::cout << report.dump(2) << "\n";
   } else {
     std::cout << cli::ReportText(mechanism, poc, verified);
   }
@@ -129,6 +136,29 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--threads", bench.threads, "threads (default: every core)");
   bench_cmd->add_flag("--json", bench.json, "print one JSON object");
 
+  cli::DrawOptions draw;
+  CLI::App* draw_cmd = app.add_subcommand("draw", "an SVG picture of the mechanism's realisation");
+  cli::AddMechanismInputOptions(*draw_cmd, draw.input);
+  draw_cmd->add_option("-o,--output", draw.out, "the SVG file to write");
+  draw_cmd->add_flag("--animate", draw.animate, "move the platform along its finite motion");
+
+  cli::ExportOptions export_options;
+  CLI::App* export_cmd = app.add_subcommand("export", "a simulator model of the mechanism");
+  cli::AddMechanismInputOptions(*export_cmd, export_options.input);
+  export_cmd->add_option("-o,--output", export_options.out, "the model file to write");
+  export_cmd->add_flag("--mjcf", export_options.mjcf, "MuJoCo MJCF XML");
+
+  cli::ReportOptions report;
+  CLI::App* report_cmd =
+      app.add_subcommand("report", "an offline HTML page of a query's rows with drawings");
+  report_cmd->add_option("--db", report.db, "catalogue file");
+  report_cmd->add_option("--poc", report.poc, "platform motion, e.g. 1T2R");
+  report_cmd->add_option("--dof", report.dof, "degrees of freedom");
+  report_cmd->add_option("--legs", report.legs, "number of legs");
+  report_cmd->add_option("--limit", report.limit, "at most this many rows (default 20)");
+  report_cmd->add_option("-o,--output", report.out, "the HTML file to write");
+  report_cmd->add_flag("--animate", report.animate, "animated drawings");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -144,6 +174,9 @@ int main(int argc, char** argv) {
     if (query_cmd->parsed()) return cli::RunQuery(query);
     if (merge_cmd->parsed()) return cli::RunMerge(merge_out, merge_shards);
     if (bench_cmd->parsed()) return cli::RunBench(bench);
+    if (draw_cmd->parsed()) return cli::RunDraw(draw);
+    if (export_cmd->parsed()) return cli::RunExport(export_options);
+    if (report_cmd->parsed()) return cli::RunReport(report);
   } catch (const InvalidMechanism& e) {
     std::fprintf(stderr, "pocsynth: %s\n", e.what());
     return 2;

@@ -15,6 +15,8 @@ add_library(pocsynth_engine
   twist_space.cc
   geometric_realisation.cc
   screw_check.cc
+  mechanism_geometry.cc
+  joint_path.cc
 )
 target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(pocsynth_engine PUBLIC cxx_std_20)

@@ -14,12 +14,17 @@ foreach(source ${POCSYNTH_TEST_SOURCES})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE
     pocsynth_cli_report pocsynth_engine pocsynth_enumerate pocsynth_catalog
-    nlohmann_json::nlohmann_json
+    pocsynth_draw pocsynth_mjcf nlohmann_json::nlohmann_json
     GTest::gtest GTest::gtest_main pocsynth_warnings)
   target_compile_definitions(${target} PRIVATE
     POCSYNTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     POCSYNTH_BINARY="$<TARGET_FILE:pocsynth>")
   add_dependencies(${target} pocsynth)
+  # The MJCF models are loaded by MuJoCo's own library where it is installed.
+  if(target STREQUAL "mjcf_mjcf_model_test" AND mujoco_FOUND)
+    target_link_libraries(${target} PRIVATE mujoco::mujoco)
+    target_compile_definitions(${target} PRIVATE POCSYNTH_HAVE_MUJOCO=1)
+  endif()
   # The input-limit cases must finish in bounded time: a hang or a quadratic
   # parse fails them by this timeout rather than by a timed assertion.
   set(timeout "")

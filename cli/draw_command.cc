@@ -1,0 +1,73 @@
+// Wiring of draw: analysis, realisation, motion, picture, file.
+#include "cli/draw_command.h"
+
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/drawing_caption.h"
+#include "draw/mechanism_drawing.h"
+#include "engine/error.h"
+#include "engine/joint_path.h"
+#include "engine/mechanism_geometry.h"
+#include "engine/mobility.h"
+
+namespace pocsynth::cli {
+
+namespace {
+
+// Poses of the animation walk and the largest joint step between two (rad,
+// or realisation length units): up to about 1.6 rad or 1.6 box sizes in all, a
+// clearly visible motion that stays near the generic pose.
+constexpr int kAnimationPoses = 24;
+constexpr double kAnimationStep = 0.07;
+
+}  // namespace
+
+DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
+  const engine::Mechanism mechanism(spec);
+  const engine::PocResult poc = engine::AnalyzePoc(mechanism);
+  const engine::Realisation realisation = engine::DisplayRealisation(mechanism);
+  std::vector<engine::MechanismGeometry> frames = {engine::PlaceAt(mechanism, realisation)};
+  std::string note;
+  if (animate) {
+    const engine::JointPath path = engine::SampleJointPath(
+        mechanism, realisation, kAnimationPoses, kAnimationStep, realisation.seed);
+    if (!path.moved) {
+      note = fmt::format("Rigid: a still picture ({})", path.detail);
+    } else {
+      // Forward along the path and back, so that the loop has no jump.
+      const int n = static_cast<int>(path.poses.size());
+      for (int i = 1; i < n; ++i) {
+        frames.push_back(engine::PlaceAt(mechanism, realisation, path.poses[i]));
+      }
+      for (int i = n - 2; i >= 1; --i) {
+        frames.push_back(engine::PlaceAt(mechanism, realisation, path.poses[i]));
+      }
+      note = fmt::format("Animated: {} poses along the finite motion, back and forth{}",
+                         path.poses.size(), path.detail.empty() ? "" : " (" + path.detail + ")");
+    }
+  }
+  const draw::Drawing drawing =
+      draw::DrawMechanism(frames, CaptionOf(mechanism, poc, realisation.seed, note));
+  DrawnMechanism out;
+  out.svg = drawing.svg;
+  out.animated = drawing.animated;
+  out.summary = fmt::format("{}: DOF {}, {}{}", NotationOf(mechanism), poc.dof, poc.label,
+                            note.empty() ? "" : "; " + note);
+  return out;
+}
+
+int RunDraw(const DrawOptions& options) {
+  if (options.out.empty()) throw InvalidMechanism("draw: give -o FILE.svg");
+  const DrawnMechanism drawn = DrawSpec(SpecFromInput(options.input, "draw"), options.animate);
+  std::ofstream file(options.out, std::ios::binary);
+  file << drawn.svg;
+  file.close();
+  if (!file) throw Error(fmt::format("draw: {}: cannot write the file", options.out));
+  std::cout << fmt::format("{} -> {}\n", drawn.summary, options.out);
+  return 0;
+}
+
+}  // namespace pocsynth::cli

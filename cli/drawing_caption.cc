@@ -1,0 +1,65 @@
+// Caption text from the analysis; the drawing itself is draw/.
+#include "cli/drawing_caption.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "catalog/notation.h"
+#include "engine/chain_notation.h"
+#include "engine/leg_closure.h"
+
+namespace pocsynth::cli {
+
+namespace {
+
+std::string Directions(const std::vector<std::string>& refs) {
+  return refs.empty() ? "any" : fmt::format("{}", fmt::join(refs, ", "));
+}
+
+}  // namespace
+
+std::string NotationOf(const engine::Mechanism& mechanism) {
+  // Legs with the same closed chain share an id, as catalogue legs do.
+  std::vector<catalog::LegRow> legs;
+  std::vector<std::string> seen;
+  for (const engine::LegSpec& leg : mechanism.spec().legs) {
+    catalog::LegRow row;
+    row.chain = engine::PrintChain(engine::CloseLeg(leg));
+    const auto at = std::find(seen.begin(), seen.end(), row.chain);
+    row.id = at - seen.begin();
+    if (at == seen.end()) seen.push_back(row.chain);
+    legs.push_back(row);
+  }
+  return catalog::MechanismNotation(legs, mechanism.spec().base.preset,
+                                    mechanism.spec().platform.preset);
+}
+
+draw::Caption CaptionOf(const engine::Mechanism& mechanism, const engine::PocResult& poc,
+                        std::uint64_t seed, const std::string& note) {
+  draw::Caption caption;
+  const std::string notation = NotationOf(mechanism);
+  const std::string& name = mechanism.spec().name;
+  caption.title = name.empty() ? notation : name;
+  if (!name.empty() && name != notation) caption.lines.push_back(notation);
+  std::string motion = poc.label;
+  if (poc.t == 0 && poc.r == 0) {
+    motion += " (immobile platform)";
+  } else {
+    std::vector<std::string> parts;
+    if (poc.t > 0) parts.push_back(fmt::format("t || {}", Directions(poc.translations.refs)));
+    if (poc.r > 0) parts.push_back(fmt::format("r || {}", Directions(poc.rotations.refs)));
+    motion += fmt::format(": {}", fmt::join(parts, "; "));
+  }
+  caption.lines.push_back(fmt::format("DOF {}    POC {}", poc.dof, motion));
+  caption.lines.push_back(fmt::format(
+      "Generic realisation, seed {} (pocsynth analyze --json: \"geometry\"); view: z up", seed));
+  if (!note.empty()) caption.lines.push_back(note);
+  for (const engine::LegSpec& leg : mechanism.spec().legs) {
+    caption.legs.push_back(engine::PrintChain(engine::CloseLeg(leg)));
+  }
+  return caption;
+}
+
+}  // namespace pocsynth::cli

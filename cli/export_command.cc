@@ -1,0 +1,34 @@
+// Wiring of export: realisation, MJCF text, file.
+#include "cli/export_command.h"
+
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/drawing_caption.h"
+#include "engine/error.h"
+#include "engine/mechanism_geometry.h"
+#include "mjcf/mjcf_model.h"
+
+namespace pocsynth::cli {
+
+int RunExport(const ExportOptions& options) {
+  if (!options.mjcf) throw InvalidMechanism("export: give a format: --mjcf");
+  if (options.out.empty()) throw InvalidMechanism("export: give -o FILE.xml");
+  const engine::Mechanism mechanism(SpecFromInput(options.input, "export"));
+  const engine::Realisation realisation = engine::DisplayRealisation(mechanism);
+  mjcf::MjcfOptions mjcf_options;
+  mjcf_options.model_name =
+      mechanism.spec().name.empty() ? NotationOf(mechanism) : mechanism.spec().name;
+  const std::string xml = mjcf::MjcfModel(mechanism, realisation, mjcf_options);
+  std::ofstream file(options.out, std::ios::binary);
+  file << xml;
+  file.close();
+  if (!file) throw Error(fmt::format("export: {}: cannot write the file", options.out));
+  std::cout << fmt::format("{}: {} joints, {} legs -> {}\n", NotationOf(mechanism),
+                           mechanism.total_joints(), mechanism.leg_count(), options.out);
+  return 0;
+}
+
+}  // namespace pocsynth::cli

@@ -1,0 +1,103 @@
+// Wiring of report: the query's rows, a drawing per row, the page.
+#include "cli/report_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "catalog/catalogue_reader.h"
+#include "cli/draw_command.h"
+#include "cli/enumerate_command.h"
+#include "cli/mechanism_input.h"
+#include "draw/html_report.h"
+#include "engine/error.h"
+
+namespace pocsynth::cli {
+
+namespace {
+
+std::string Quoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The analyze command of a row, with --leg options (what analyze reads on
+// every branch of the program).
+std::string AnalyzeCommand(const catalog::CatalogueEntry& entry) {
+  std::string command = "pocsynth analyze";
+  const bool symmetric = std::all_of(entry.legs.begin(), entry.legs.end(), [&](const auto& leg) {
+    return leg.id == entry.legs.front().id;
+  });
+  if (symmetric) {
+    command += " --leg " + Quoted(entry.legs.front().chain);
+    if (entry.legs.size() > 1) command += fmt::format(" --legs {}", entry.legs.size());
+  } else {
+    for (const auto& leg : entry.legs) command += " --leg " + Quoted(leg.chain);
+  }
+  if (entry.mechanism.base != engine::ArrangementPreset::kGeneral) {
+    command += fmt::format(" --base {}", engine::PresetName(entry.mechanism.base));
+  }
+  if (entry.mechanism.platform != engine::ArrangementPreset::kGeneral) {
+    command += fmt::format(" --platform {}", engine::PresetName(entry.mechanism.platform));
+  }
+  return command + " --verify";
+}
+
+}  // namespace
+
+int RunReport(const ReportOptions& options) {
+  if (options.out.empty()) throw InvalidMechanism("report: give -o FILE.html");
+  if (!std::filesystem::exists(options.db)) {
+    throw Error(fmt::format("report: {}: no such catalogue", options.db));
+  }
+  if (options.limit < 0) throw Error(fmt::format("report: --limit {} must be 0 or more", options.limit));
+  catalog::Filter filter;
+  std::string query = "pocsynth query --db " + Quoted(options.db);
+  if (!options.poc.empty()) {
+    const auto [t, r] = ParseMotionLabel(options.poc);
+    filter.t = t;
+    filter.r = r;
+    query += " --poc " + options.poc;
+  }
+  filter.dof = options.dof;
+  filter.legs = options.legs;
+  filter.limit = options.limit;
+  if (options.dof) query += fmt::format(" --dof {}", *options.dof);
+  if (options.legs) query += fmt::format(" --legs {}", *options.legs);
+  query += fmt::format(" --limit {}", options.limit);
+  catalog::CatalogueReader reader(options.db);
+  std::vector<draw::ReportRow> rows;
+  for (const catalog::CatalogueEntry& entry : reader.Query(filter)) {
+    const catalog::MechanismRow& m = entry.mechanism;
+    draw::ReportRow row;
+    row.heading = fmt::format("#{}  {}", m.id, entry.notation);
+    row.svg = DrawSpec(SpecFromEntry(entry), options.animate).svg;
+    row.results.push_back(fmt::format("DOF {}, POC {}, loops xi {}, overconstraints {}", m.dof,
+                                      entry.label, fmt::join(m.loop_xi, " "),
+                                      m.overconstraints()));
+    if (m.numeric) {
+      row.results.push_back(fmt::format(
+          "numeric check: DOF {}, {}, {}, {}", m.numeric->dof,
+          engine::MotionLabel(m.numeric->t, m.numeric->r),
+          m.numeric->full_cycle ? "full-cycle" : "not full-cycle",
+          m.numeric->agrees ? "engines agree" : "engines DISAGREE"));
+    } else {
+      row.results.push_back("numeric check: not run");
+    }
+    row.command = AnalyzeCommand(entry);
+    rows.push_back(std::move(row));
+  }
+  std::ofstream file(options.out, std::ios::binary);
+  file << draw::HtmlReport("pocsynth catalogue: " + options.db, query, rows);
+  file.close();
+  if (!file) throw Error(fmt::format("report: {}: cannot write the file", options.out));
+  std::cout << fmt::format("{} mechanisms -> {}\n", rows.size(), options.out);
+  return 0;
+}
+
+}  // namespace pocsynth::cli

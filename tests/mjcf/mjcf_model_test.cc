@@ -1,0 +1,119 @@
+// MJCF export of the 27 literature mechanisms, loaded by MuJoCo itself: its
+// mobility (joint DOF less the rank of the weld rows of the constraint
+// Jacobian) is the published DOF, planar and spherical mechanisms included.
+#include "mjcf/mjcf_model.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/SVD>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/mechanism_geometry.h"
+#include "engine/mechanism_json.h"
+
+#ifdef POCSYNTH_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
+
+namespace pocsynth::mjcf {
+namespace {
+
+// Relative rank cut for MuJoCo's equality Jacobian: its rows are unit scale
+// (unit directions, points in a unit box; the weld's rotation rows are the
+// angular velocity difference), so round-off sits near 1e-15 and genuine
+// singular values, kept off special positions by the realisation (1e-4
+// apart), far above 1e-9: the screw check's kRankTolerance, for the same
+// reason.
+constexpr double kMujocoRankTolerance = 1e-9;
+
+struct Reference {
+  std::string name;
+  std::string json;
+  int dof;
+};
+
+std::vector<Reference> LoadReferences() {
+  std::ifstream in(std::string(POCSYNTH_TEST_DATA_DIR) + "/reference_mechanisms.json");
+  const auto doc = nlohmann::json::parse(in);
+  std::vector<Reference> refs;
+  for (const auto& entry : doc) {
+    nlohmann::json file = {{"name", entry["name"]}, {"legs", entry["legs"]}};
+    if (entry.contains("base")) file["base"] = entry["base"];
+    if (entry.contains("platform")) file["platform"] = entry["platform"];
+    refs.push_back({entry["name"], file.dump(), entry["dof"]});
+  }
+  return refs;
+}
+
+int Count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+class MjcfReference : public ::testing::TestWithParam<Reference> {};
+
+TEST_P(MjcfReference, OneBodyAndJointPerJointAndOneWeldPerExtraLeg) {
+  const engine::Mechanism m(engine::ParseMechanismJson(GetParam().json, GetParam().name));
+  const std::string xml = MjcfModel(m, engine::DisplayRealisation(m));
+  EXPECT_EQ(Count(xml, "<joint name="), m.total_joints());
+  EXPECT_EQ(Count(xml, "type=\"hinge\"") + Count(xml, "type=\"slide\""), m.total_joints());
+  EXPECT_EQ(Count(xml, "<weld "), m.leg_count() - 1);
+  EXPECT_EQ(Count(xml, "<body name=\"platform\""), 1);
+  EXPECT_NE(xml.find("ACTUATION HOOK"), std::string::npos);
+}
+
+TEST_P(MjcfReference, MujocoMobilityIsThePublishedDof) {
+#ifndef POCSYNTH_HAVE_MUJOCO
+  GTEST_SKIP() << "MuJoCo (libmujoco-dev) not found at configure time";
+#else
+  const engine::Mechanism m(engine::ParseMechanismJson(GetParam().json, GetParam().name));
+  const std::string path = ::testing::TempDir() + "pocsynth_mjcf_" + std::to_string(::getpid()) +
+                           "_" + std::to_string(std::hash<std::string>{}(GetParam().name)) +
+                           ".xml";
+  {
+    std::ofstream out(path);
+    out << MjcfModel(m, engine::DisplayRealisation(m));
+  }
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  std::remove(path.c_str());
+  ASSERT_NE(model, nullptr) << error;
+  mjData* data = mj_makeData(model);
+  mj_forward(model, data);
+  EXPECT_EQ(model->nv, m.total_joints());
+  EXPECT_EQ(model->neq, m.leg_count() - 1);
+  std::vector<int> rows;
+  for (int i = 0; i < data->nefc; ++i) {
+    if (data->efc_type[i] == mjCNSTR_EQUALITY) rows.push_back(i);
+  }
+  EXPECT_EQ(static_cast<int>(rows.size()), 6 * (m.leg_count() - 1));  // welds: 6 rows each
+  Eigen::MatrixXd jacobian(rows.size(), model->nv);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (int j = 0; j < model->nv; ++j) jacobian(i, j) = data->efc_J[rows[i] * model->nv + j];
+  }
+  int rank = 0;
+  if (!rows.empty()) {
+    const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian).singularValues();
+    while (rank < s.size() && s(rank) > kMujocoRankTolerance * std::max(1.0, s(0))) ++rank;
+  }
+  EXPECT_EQ(model->nv - rank, GetParam().dof) << GetParam().name;
+  mj_deleteData(data);
+  mj_deleteModel(model);
+#endif
+}
+
+INSTANTIATE_TEST_SUITE_P(Literature, MjcfReference, ::testing::ValuesIn(LoadReferences()),
+                         [](const ::testing::TestParamInfo<Reference>& info) {
+                           std::string name;
+                           for (char c : info.param.name) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name + "_" + std::to_string(info.index);
+                         });
+
+}  // namespace
+}  // namespace pocsynth::mjcf
