@@ -15,16 +15,6 @@
 
 namespace pocsynth::cli {
 
-namespace {
-
-// Poses of the animation walk and the largest joint step between two (rad,
-// or realisation length units): up to about 1.6 rad or 1.6 box sizes in all, a
-// clearly visible motion that stays near the generic pose.
-constexpr int kAnimationPoses = 24;
-constexpr double kAnimationStep = 0.07;
-
-}  // namespace
-
 DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
   const engine::Mechanism mechanism(spec);
   const engine::PocResult poc = engine::AnalyzePoc(mechanism);
@@ -33,9 +23,11 @@ DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
   std::string note;
   if (animate) {
     const engine::JointPath path = engine::SampleJointPath(
-        mechanism, realisation, kAnimationPoses, kAnimationStep, realisation.seed);
-    if (!path.moved) {
+        mechanism, realisation, engine::kAnimationPoses, engine::kAnimationStep, realisation.seed);
+    if (path.rigid) {
       note = fmt::format("Rigid: a still picture ({})", path.detail);
+    } else if (!path.moved) {
+      note = fmt::format("Still picture: no finite motion found ({})", path.detail);
     } else {
       // Forward along the path and back, so that the loop has no jump.
       const int n = static_cast<int>(path.poses.size());

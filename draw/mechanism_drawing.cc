@@ -158,10 +158,14 @@ class Painter {
     std::vector<Vector3> reach = all;
     for (const auto& leg : tracks_) {
       for (const JointTrack& t : leg) {
+        // The slot of a prismatic joint spans its slide range over the frames.
+        const auto [lo, hi] = t.type == JointType::kRevolute
+                                  ? std::pair<double, double>(0.0, 0.0)
+                                  : SlideRange(t);
         for (std::size_t f = 0; f < t.point.size(); ++f) {
           const double half = t.type == JointType::kRevolute ? kAxisHalf : kSlotMargin;
-          reach.push_back(t.point[f] + half * extent_ * t.direction[f]);
-          reach.push_back(t.point[f] - half * extent_ * t.direction[f]);
+          reach.push_back(t.point[f] + (hi + half * extent_) * t.direction[f]);
+          reach.push_back(t.point[f] + (lo - half * extent_) * t.direction[f]);
         }
       }
     }

@@ -129,7 +129,8 @@ JointPath SampleJointPath(const Mechanism& mechanism, const Realisation& realisa
   path.poses.push_back(q);
   Eigen::MatrixXd kernel = Kernel(mechanism, realisation, q);
   if (kernel.cols() == 0) {
-    path.detail = "rigid: the closure Jacobian has no kernel";
+    path.rigid = true;
+    path.detail = "the closure Jacobian has no kernel";
     return path;
   }
   std::mt19937_64 rng(DeriveSeed(seed, 0x51de));

@@ -21,6 +21,13 @@ namespace pocsynth::engine {
 /// a picture shows, and above round-off after a few joint compositions.
 inline constexpr double kPathClosureTolerance = 1e-10;
 
+/// Poses of an animation and the largest joint step between two (rad, or
+/// realisation length units): up to about 1.2 rad or 1.2 box sizes in all on
+/// the fastest joint, a clearly visible motion that stays near the generic
+/// pose.
+inline constexpr int kAnimationPoses = 24;
+inline constexpr double kAnimationStep = 0.05;
+
 struct JointPath {
   /// Joint values per pose, one per global joint; poses[0] is all zero (the
   /// realisation's own pose). Every pose closes the loops to
@@ -28,6 +35,8 @@ struct JointPath {
   std::vector<Eigen::VectorXd> poses;
   /// At least one pose beyond the first.
   bool moved = false;
+  /// The closure Jacobian has no kernel at the first pose: nothing can move.
+  bool rigid = false;
   /// Why the walk stopped early or did not move (empty when it took every
   /// pose asked for).
   std::string detail;

@@ -39,6 +39,7 @@ struct Reference {
   std::string name;
   std::string json;
   int legs;
+  int dof;
 };
 
 std::vector<Reference> LoadReferences() {
@@ -51,7 +52,7 @@ std::vector<Reference> LoadReferences() {
     if (entry.contains("platform")) file["platform"] = entry["platform"];
     int legs = 0;
     for (const auto& leg : entry["legs"]) legs += leg.value("count", 1);
-    refs.push_back({entry["name"], file.dump(), legs});
+    refs.push_back({entry["name"], file.dump(), legs, entry["dof"]});
   }
   return refs;
 }
@@ -107,11 +108,24 @@ TEST_P(DrawReference, AnimationMovesOrSaysRigid) {
       RunPocsynth("draw " + ShellQuote(file_) + " --animate -o " + ShellQuote(stem_ + ".svg"));
   ASSERT_EQ(run.status, 0) << run.err;
   const std::string svg = ReadText(stem_ + ".svg");
-  const bool rigid = run.out.find("Rigid") != std::string::npos;
-  EXPECT_EQ(rigid, svg.find("<animate") == std::string::npos) << run.out;
-  if (rigid) {
+  // A rigid mechanism comes out still and says so; a mobile one moves
+  // wherever the numeric check found a full-cycle motion, and otherwise says
+  // why it is still.
+  const auto check = RunPocsynth("analyze " + ShellQuote(file_) + " --json --verify");
+  ASSERT_EQ(check.status, 0) << check.err;
+  const bool full_cycle = nlohmann::json::parse(check.out)["numeric"]["full_cycle"];
+  const bool still = svg.find("<animate") == std::string::npos;
+  if (GetParam().dof == 0) {
+    EXPECT_TRUE(still);
     EXPECT_NE(svg.find("Rigid: a still picture"), std::string::npos);
-  } else {
+    EXPECT_NE(run.out.find("Rigid"), std::string::npos);
+  } else if (full_cycle) {
+    EXPECT_FALSE(still) << run.out;
+  }
+  if (still && GetParam().dof > 0) {
+    EXPECT_NE(svg.find("Still picture: no finite motion found"), std::string::npos);
+  }
+  if (!still) {
     EXPECT_NE(svg.find("Animated: "), std::string::npos);
     // The platform moves: its outline (a polygon from three legs on) has an
     // animation.

@@ -23,7 +23,8 @@ std::vector<engine::MechanismGeometry> Frames(const engine::Mechanism& m, bool a
   const engine::Realisation display = engine::DisplayRealisation(m);
   std::vector<engine::MechanismGeometry> frames;
   const engine::JointPath path =
-      engine::SampleJointPath(m, display, animate ? 10 : 1, 0.04, display.seed);
+      engine::SampleJointPath(m, display, animate ? engine::kAnimationPoses : 1,
+                              engine::kAnimationStep, display.seed);
   for (const Eigen::VectorXd& q : path.poses) frames.push_back(engine::PlaceAt(m, display, q));
   return frames;
 }
