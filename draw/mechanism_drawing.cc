@@ -139,8 +139,7 @@ class Painter {
  public:
   Painter(const std::vector<MechanismGeometry>& frames, const DrawingOptions& options)
       : frames_(frames),
-        tracks_(Tracks(frames)),
-        options_(options) {
+        tracks_(Tracks(frames)) {
     std::vector<Vector3> all;
     for (const auto& leg : tracks_) {
       for (const JointTrack& t : leg) {
@@ -345,7 +344,6 @@ class Painter {
   double extent_ = 1.0;
   Box area_;
   Fit fit_;
-  const DrawingOptions& options_;
 };
 
 // Splits a caption line that is too wide at " + " or ", " boundaries.

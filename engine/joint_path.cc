@@ -27,6 +27,9 @@ constexpr int kNewtonIterations = 40;
 constexpr int kStepRetries = 5;
 constexpr double kNewtonCut = 1e-9;
 constexpr double kMaxCorrection = 0.5;
+// Below this norm the previous direction, projected onto the new kernel, has
+// vanished (a unit vector's projection; the path turns back here).
+constexpr double kTurningPoint = 1e-6;
 
 struct State {
   Eigen::MatrixXd jacobian;  // closure Jacobian of the current twists
@@ -172,7 +175,7 @@ JointPath SampleJointPath(const Mechanism& mechanism, const Realisation& realisa
     kernel = Kernel(mechanism, realisation, q);
     if (kernel.cols() == 0) break;
     direction = kernel * (kernel.transpose() * taken);
-    if (direction.norm() < 1e-6) break;  // the motion ends here (a turning point)
+    if (direction.norm() < kTurningPoint) break;
     direction.normalize();
   }
   path.moved = path.poses.size() > 1;

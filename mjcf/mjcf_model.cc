@@ -55,11 +55,14 @@ std::string MjcfModel(const engine::Mechanism& mechanism, const engine::Realisat
       "<mujoco model=\"{}\">\n"
       "  <compiler angle=\"radian\"/>\n"
       // Dense Jacobians: efc_J is nefc x nv, as the mobility test reads it.
-      "  <option timestep=\"0.002\" jacobian=\"dense\"/>\n"
+      "  <option timestep=\"0.001\" jacobian=\"dense\"/>\n"
       // Links of a closed chain pass through each other in a schematic
       // model; contacts would only add spurious constraints.
       "  <default><geom contype=\"0\" conaffinity=\"0\" density=\"1000\"/>"
-      "<joint damping=\"0.05\"/></default>\n"
+      "<joint damping=\"0.05\"/>"
+      // Stiff welds: a time constant of two steps (MuJoCo's stable limit)
+      // and a high impedance, so that the loops stay closed while it moves.
+      "<equality solref=\"0.002 1\" solimp=\"0.99 0.999 0.001\"/></default>\n"
       "  <worldbody>\n"
       "    <light pos=\"0 0 3\" dir=\"0 0 -1\"/>\n",
       realisation.seed, draw::XmlEscape(options.model_name));

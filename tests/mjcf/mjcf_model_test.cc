@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -30,6 +32,13 @@ namespace {
 // apart), far above 1e-9: the screw check's kRankTolerance, for the same
 // reason.
 constexpr double kMujocoRankTolerance = 1e-9;
+
+// Largest loop-closure error (weld rows' efc_pos, realisation units or rad)
+// in half a second of free fall. MuJoCo's equality constraints are soft; the
+// exported welds are stiff (time constant 2 ms) and left at most 8e-3 on the
+// 27 models when this was written (default welds: up to 0.3). A model whose
+// loops do not hold drifts by the fall itself (about a unit).
+constexpr double kLoopGap = 0.02;
 
 struct Reference {
   std::string name;
@@ -103,6 +112,17 @@ TEST_P(MjcfReference, MujocoMobilityIsThePublishedDof) {
     while (rank < s.size() && s(rank) > kMujocoRankTolerance * std::max(1.0, s(0))) ++rank;
   }
   EXPECT_EQ(model->nv - rank, GetParam().dof) << GetParam().name;
+  // It simulates: half a second under gravity keeps the loops closed (within
+  // kLoopGap: soft constraints) and every joint value finite.
+  double gap = 0.0;
+  for (int step = 0; step < 500; ++step) {
+    mj_step(model, data);
+    for (int i = 0; i < data->nefc; ++i) {
+      if (data->efc_type[i] == mjCNSTR_EQUALITY) gap = std::max(gap, std::abs(data->efc_pos[i]));
+    }
+  }
+  EXPECT_LT(gap, kLoopGap) << GetParam().name;
+  for (int i = 0; i < model->nq; ++i) EXPECT_TRUE(std::isfinite(data->qpos[i]));
   mj_deleteData(data);
   mj_deleteModel(model);
 #endif
