@@ -171,11 +171,27 @@ TEST(DrawCommand, LegOptionsAndNotationGiveTheSamePicture) {
   std::remove(b.c_str());
 }
 
+TEST(DrawCommand, MixedLegNotationIsTheFile) {
+  const std::string a = ::testing::TempDir() + "pocsynth_draw_mixed_a.svg";
+  const std::string b = ::testing::TempDir() + "pocsynth_draw_mixed_b.svg";
+  const std::string file = std::string(POCSYNTH_TEST_DATA_DIR) + "/../../examples/tricept.json";
+  ASSERT_EQ(RunPocsynth("draw " + ShellQuote(file) + " -o " + ShellQuote(a)).status, 0);
+  const auto run = RunPocsynth("draw --mechanism 'U-P-S x3 + R_|_R_|_P' -o " + ShellQuote(b));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string svg_a = ReadText(a), svg_b = ReadText(b);
+  EXPECT_EQ(svg_a.substr(0, svg_a.find("<rect x=\"0\" y=\"600\"")),
+            svg_b.substr(0, svg_b.find("<rect x=\"0\" y=\"600\"")));
+  std::remove(a.c_str());
+  std::remove(b.c_str());
+}
+
 TEST(DrawCommand, BadInputIsOneLineAndStatusTwo) {
   for (const std::string& args :
        {std::string("draw --leg 'R%R' -o /tmp/x.svg"), std::string("draw --leg R-R"),
         std::string("draw /nonexistent.json -o /tmp/x.svg"),
         std::string("draw --mechanism '3-R||R, bottom coplanar' -o /tmp/x.svg"),
+        std::string("draw --mechanism '9-R||R' -o /tmp/x.svg"),
+        std::string("draw --mechanism 'R-R x4 + R x3' -o /tmp/x.svg"),
         std::string("draw --leg R --mechanism R -o /tmp/x.svg"),
         std::string("export --leg R-R -o /tmp/x.xml"),
         std::string("draw --db /nonexistent.db --id 3 -o /tmp/x.svg"),
