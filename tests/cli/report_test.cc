@@ -82,7 +82,10 @@ int CountBands(const testing::Image& image) {
 TEST(ReportCommand, TwentyDrawingsRenderInChromium) {
   const std::string stem = ::testing::TempDir() + "pocsynth_report_" + std::to_string(::getpid());
   const std::string db = stem + ".db", html = stem + ".html", png = stem + ".png";
-  ASSERT_EQ(RunPocsynth("enumerate --db " + ShellQuote(db) + " --legs 3 --max-joints 4").status,
+  // --verify none keeps the test short; the page then says "numeric check:
+  // not run" for each row.
+  ASSERT_EQ(RunPocsynth("enumerate --db " + ShellQuote(db) +
+                        " --legs 3 --max-joints 4 --verify none").status,
             0);
   const auto run = RunPocsynth("report --db " + ShellQuote(db) +
                                " --poc 1T2R --legs 3 --limit 20 -o " + ShellQuote(html));
@@ -116,7 +119,7 @@ TEST(ReportCommand, TwentyDrawingsRenderInChromium) {
     for (const auto& f : {db, html}) std::remove(f.c_str());
     GTEST_SKIP() << "chromium not installed: the page was written but not rendered";
   }
-  ASSERT_EQ(Shell("chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
+  ASSERT_EQ(Shell("timeout 60 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
                   "--window-size=1800,3200 --screenshot=" + ShellQuote(png) + " " +
                   ShellQuote("file://" + html) + " >/dev/null 2>&1"),
             0);
@@ -129,6 +132,46 @@ TEST(ReportCommand, TwentyDrawingsRenderInChromium) {
         << "leg " << l + 1;
   }
   for (const auto& f : {db, html, png}) std::remove(f.c_str());
+}
+
+TEST(ReportCommand, AnimatedDrawingPlaysInChromium) {
+  // The SMIL animation runs in a browser: screenshots at two moments of the
+  // loop differ in the picture (virtual time: no waiting in the test).
+  if (Shell("command -v chromium >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "chromium not installed";
+  }
+  const std::string stem = ::testing::TempDir() + "pocsynth_play_" + std::to_string(::getpid());
+  const std::string file = std::string(POCSYNTH_TEST_DATA_DIR) + "/../../examples/tricept.json";
+  ASSERT_EQ(RunPocsynth("draw " + ShellQuote(file) + " --animate -o " + ShellQuote(stem + ".svg"))
+                .status,
+            0);
+  std::vector<testing::Image> shots;
+  for (int ms : {100, 1600}) {
+    const std::string png = stem + "_" + std::to_string(ms) + ".png";
+    ASSERT_EQ(Shell("timeout 60 chromium --headless --no-sandbox --disable-gpu --hide-scrollbars "
+                    "--window-size=900,600 --virtual-time-budget=" + std::to_string(ms) +
+                    " --screenshot=" + ShellQuote(png) + " " +
+                    ShellQuote("file://" + stem + ".svg") + " >/dev/null 2>&1"),
+              0);
+    std::string error;
+    const auto image = testing::ReadPng(png, &error);
+    ASSERT_TRUE(image.has_value()) << error;
+    shots.push_back(*image);
+    std::remove(png.c_str());
+  }
+  std::remove((stem + ".svg").c_str());
+  ASSERT_EQ(shots[0].width, shots[1].width);
+  ASSERT_EQ(shots[0].height, shots[1].height);
+  int changed = 0;
+  for (int y = 0; y < shots[0].height; ++y) {
+    for (int x = 0; x < shots[0].width; ++x) {
+      const std::uint8_t* a = shots[0].At(x, y);
+      const std::uint8_t* b = shots[1].At(x, y);
+      changed += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+    }
+  }
+  // A moved leg repaints thousands of pixels; a still page none.
+  EXPECT_GT(changed, 1000);
 }
 
 }  // namespace
