@@ -14,6 +14,10 @@ add_library(pocsynth_engine
   mobility.cc
   twist_space.cc
   geometric_realisation.cc
+  loop_kinematics.cc
+  second_order.cc
+  finite_mobility.cc
+  finite_motion.cc
   screw_check.cc
   mechanism_geometry.cc
   joint_path.cc
