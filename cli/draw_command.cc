@@ -9,7 +9,7 @@
 #include "cli/drawing_caption.h"
 #include "draw/mechanism_drawing.h"
 #include "engine/error.h"
-#include "engine/joint_path.h"
+#include "engine/animation_poses.h"
 #include "engine/mechanism_geometry.h"
 #include "engine/mobility.h"
 
@@ -22,23 +22,17 @@ DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
   std::vector<engine::MechanismGeometry> frames = {engine::PlaceAt(mechanism, realisation)};
   std::string note;
   if (animate) {
-    const engine::JointPath path = engine::SampleJointPath(
-        mechanism, realisation, engine::kAnimationPoses, engine::kAnimationStep, realisation.seed);
-    if (path.rigid) {
-      note = fmt::format("Rigid: a still picture ({})", path.detail);
-    } else if (!path.moved) {
-      note = fmt::format("Still picture: no finite motion found ({})", path.detail);
+    engine::AnimationPoses poses =
+        engine::SampleAnimation(mechanism, realisation, engine::kAnimationPoses,
+                                engine::kAnimationStep, realisation.seed);
+    if (poses.rigid) {
+      note = fmt::format("Rigid: a still picture ({})", poses.detail);
+    } else if (poses.path_poses < 2) {
+      note = fmt::format("Still picture: no finite motion found ({})", poses.detail);
     } else {
-      // Forward along the path and back, so that the loop has no jump.
-      const int n = static_cast<int>(path.poses.size());
-      for (int i = 1; i < n; ++i) {
-        frames.push_back(engine::PlaceAt(mechanism, realisation, path.poses[i]));
-      }
-      for (int i = n - 2; i >= 1; --i) {
-        frames.push_back(engine::PlaceAt(mechanism, realisation, path.poses[i]));
-      }
+      frames = std::move(poses.frames);
       note = fmt::format("Animated: {} poses along the finite motion, back and forth{}",
-                         path.poses.size(), path.detail.empty() ? "" : " (" + path.detail + ")");
+                         poses.path_poses, poses.detail.empty() ? "" : " (" + poses.detail + ")");
     }
   }
   const draw::Drawing drawing =

@@ -20,7 +20,7 @@ add_library(pocsynth_engine
   finite_motion.cc
   screw_check.cc
   mechanism_geometry.cc
-  joint_path.cc
+  animation_poses.cc
 )
 target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(pocsynth_engine PUBLIC cxx_std_20)

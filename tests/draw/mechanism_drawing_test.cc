@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "engine/joint_path.h"
+#include "engine/animation_poses.h"
 #include "engine/mechanism_json.h"
 
 namespace pocsynth::draw {
@@ -21,12 +21,10 @@ struct Case {
 
 std::vector<engine::MechanismGeometry> Frames(const engine::Mechanism& m, bool animate) {
   const engine::Realisation display = engine::DisplayRealisation(m);
-  std::vector<engine::MechanismGeometry> frames;
-  const engine::JointPath path =
-      engine::SampleJointPath(m, display, animate ? engine::kAnimationPoses : 1,
-                              engine::kAnimationStep, display.seed);
-  for (const Eigen::VectorXd& q : path.poses) frames.push_back(engine::PlaceAt(m, display, q));
-  return frames;
+  if (!animate) return {engine::PlaceAt(m, display)};
+  return engine::SampleAnimation(m, display, engine::kAnimationPoses, engine::kAnimationStep,
+                                 display.seed)
+      .frames;
 }
 
 // Every coordinate of the picture part of the document: y-like attributes
