@@ -25,12 +25,12 @@ using testing::ShellQuote;
 // has that colour); at the page's scale a band is well over 150 px wide and
 // 10 px high.
 constexpr const char* kBandColour = "#f4f4f4";
-// A band's rows are interrupted by its text lines (a 14 px font, under 12
-// rows at the page's scale); two drawings are far more apart (their own
-// captions in between).
+// A band's long runs are interrupted by its text lines (several dense lines
+// in a row at the page's scale: tens of rows); two drawings' bands in one
+// column are hundreds of rows apart (a caption and a picture in between).
 constexpr int kMinBandWidth = 150;
 constexpr int kMinBandRows = 10;
-constexpr int kMaxTextRows = 12;
+constexpr int kMaxTextRows = 60;
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path);
@@ -48,7 +48,7 @@ int Count(const std::string& text, const std::string& what) {
 // Separate regions of wide horizontal runs of the band colour.
 int CountBands(const testing::Image& image) {
   struct Region {
-    int x = 0, last_row = 0, rows = 0;
+    int x0 = 0, x1 = 0, last_row = 0, rows = 0;  // horizontal extent, rows seen
   };
   std::vector<Region> regions;
   const testing::Rgb colour = testing::ParseColour(kBandColour);
@@ -61,15 +61,19 @@ int CountBands(const testing::Image& image) {
         continue;
       }
       if (run >= kMinBandWidth) {
+        // A run joins the region it overlaps (runs of one band start at its
+        // left edge or after a word of its text).
         const int start = x - run;
         auto it = std::find_if(regions.begin(), regions.end(), [&](const Region& r) {
-          return y - r.last_row <= kMaxTextRows && y > r.last_row && std::abs(r.x - start) <= 3;
+          return y - r.last_row <= kMaxTextRows && start < r.x1 && x > r.x0;
         });
         if (it == regions.end()) {
-          regions.push_back({start, y, 1});
+          regions.push_back({start, x, y, 1});
         } else {
+          it->x0 = std::min(it->x0, start);
+          it->x1 = std::max(it->x1, x);
+          if (it->last_row != y) ++it->rows;
           it->last_row = y;
-          ++it->rows;
         }
       }
       run = 0;
@@ -82,10 +86,14 @@ int CountBands(const testing::Image& image) {
 TEST(ReportCommand, TwentyDrawingsRenderInChromium) {
   const std::string stem = ::testing::TempDir() + "pocsynth_report_" + std::to_string(::getpid());
   const std::string db = stem + ".db", html = stem + ".html", png = stem + ".png";
-  // --verify none keeps the test short; the page then says "numeric check:
-  // not run" for each row.
+  // The finite results (since the finite-mobility engine) leave only 3
+  // three-legged 1T2R rows among legs of up to 4 joints; target-driven
+  // synthesis with the literature's 1T2R legs (3-RPS, 3-PRS, Tricept) gives
+  // more than 20 in a fraction of a second. --verify none keeps it short.
   ASSERT_EQ(RunPocsynth("enumerate --db " + ShellQuote(db) +
-                        " --legs 3 --max-joints 4 --verify none").status,
+                        " --target 1T2R --legs 3 --max-joints 3 --with-leg U-P-S"
+                        " --with-leg 'R_|_P-S' --with-leg 'P_|_R-S' --with-leg 'R_|_R_|_P'"
+                        " --verify none").status,
             0);
   const auto run = RunPocsynth("report --db " + ShellQuote(db) +
                                " --poc 1T2R --legs 3 --limit 20 -o " + ShellQuote(html));
