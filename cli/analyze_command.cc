@@ -3,6 +3,9 @@
 // whether the stored result is reproduced.
 #include "cli/analyze_command.h"
 
+#include "cli/geometry_json.h"
+#include "engine/mechanism_geometry.h"
+
 #include <cctype>
 #include <filesystem>
 #include <iostream>
@@ -130,6 +133,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["degenerate"] = DegenerateJson(degenerate);
+    out["geometry"] = GeometryJson(mechanism, engine::DisplayRealisation(mechanism));
     if (row) {
       out["catalogue"] = {{"db", options.db},
                           {"id", row->mechanism.id},

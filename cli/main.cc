@@ -10,10 +10,14 @@
 
 #include "cli/analyze_command.h"
 #include "cli/bench_command.h"
+#include "cli/draw_command.h"
+#include "cli/export_command.h"
+#include "cli/geometry_json.h"
 #include "cli/enumerate_command.h"
 #include "cli/merge_command.h"
 #include "cli/program_version.h"
 #include "cli/query_command.h"
+#include "cli/report_command.h"
 #include "engine/error.h"
 
 namespace {
@@ -131,6 +135,29 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "print one JSON object");
   Example(bench_cmd, "pocsynth bench --threads 2 --json");
 
+  cli::DrawOptions draw;
+  CLI::App* draw_cmd = app.add_subcommand("draw", "an SVG picture of the mechanism's realisation");
+  cli::AddMechanismInputOptions(*draw_cmd, draw.input);
+  draw_cmd->add_option("-o,--output", draw.out, "the SVG file to write");
+  draw_cmd->add_flag("--animate", draw.animate, "move the platform along its finite motion");
+
+  cli::ExportOptions export_options;
+  CLI::App* export_cmd = app.add_subcommand("export", "a simulator model of the mechanism");
+  cli::AddMechanismInputOptions(*export_cmd, export_options.input);
+  export_cmd->add_option("-o,--output", export_options.out, "the model file to write");
+  export_cmd->add_flag("--mjcf", export_options.mjcf, "MuJoCo MJCF XML");
+
+  cli::ReportOptions report;
+  CLI::App* report_cmd =
+      app.add_subcommand("report", "an offline HTML page of a query's rows with drawings");
+  report_cmd->add_option("--db", report.db, "catalogue file");
+  report_cmd->add_option("--poc", report.poc, "platform motion, e.g. 1T2R");
+  report_cmd->add_option("--dof", report.dof, "degrees of freedom");
+  report_cmd->add_option("--legs", report.legs, "number of legs");
+  report_cmd->add_option("--limit", report.limit, "at most this many rows (default 20)");
+  report_cmd->add_option("-o,--output", report.out, "the HTML file to write");
+  report_cmd->add_flag("--animate", report.animate, "animated drawings");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -149,6 +176,9 @@ int main(int argc, char** argv) {
     if (query_cmd->parsed()) return cli::RunQuery(query);
     if (merge_cmd->parsed()) return cli::RunMerge(merge_out, merge_shards);
     if (bench_cmd->parsed()) return cli::RunBench(bench);
+    if (draw_cmd->parsed()) return cli::RunDraw(draw);
+    if (export_cmd->parsed()) return cli::RunExport(export_options);
+    if (report_cmd->parsed()) return cli::RunReport(report);
   } catch (const InvalidMechanism& e) {
     std::fprintf(stderr, "pocsynth: %s\n", e.what());
     return 2;

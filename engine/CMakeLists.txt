@@ -22,6 +22,8 @@ add_library(pocsynth_engine
   degenerate_geometry.cc
   mechanism_notation.cc
   arrangement_directions.cc
+  mechanism_geometry.cc
+  animation_poses.cc
 )
 target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(pocsynth_engine PUBLIC cxx_std_20)

@@ -1,0 +1,59 @@
+// Wiring of draw: analysis, realisation, motion, picture, file.
+#include "cli/draw_command.h"
+
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/drawing_caption.h"
+#include "draw/mechanism_drawing.h"
+#include "engine/error.h"
+#include "engine/animation_poses.h"
+#include "engine/mechanism_geometry.h"
+#include "engine/mobility.h"
+
+namespace pocsynth::cli {
+
+DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
+  const engine::Mechanism mechanism(spec);
+  const engine::PocResult poc = engine::AnalyzePoc(mechanism);
+  const engine::Realisation realisation = engine::DisplayRealisation(mechanism);
+  std::vector<engine::MechanismGeometry> frames = {engine::PlaceAt(mechanism, realisation)};
+  std::string note;
+  if (animate) {
+    engine::AnimationPoses poses =
+        engine::SampleAnimation(mechanism, realisation, engine::kAnimationPoses,
+                                engine::kAnimationStep, realisation.seed);
+    if (poses.rigid) {
+      note = fmt::format("Rigid: a still picture ({})", poses.detail);
+    } else if (poses.path_poses < 2) {
+      note = fmt::format("Still picture: no finite motion found ({})", poses.detail);
+    } else {
+      frames = std::move(poses.frames);
+      note = fmt::format("Animated: {} poses along the finite motion, back and forth{}",
+                         poses.path_poses, poses.detail.empty() ? "" : " (" + poses.detail + ")");
+    }
+  }
+  const draw::Drawing drawing =
+      draw::DrawMechanism(frames, CaptionOf(mechanism, poc, realisation.seed, note));
+  DrawnMechanism out;
+  out.svg = drawing.svg;
+  out.animated = drawing.animated;
+  out.summary = fmt::format("{}: DOF {}, {}{}", NotationOf(mechanism), poc.dof, poc.label,
+                            note.empty() ? "" : "; " + note);
+  return out;
+}
+
+int RunDraw(const DrawOptions& options) {
+  if (options.out.empty()) throw InvalidMechanism("draw: give -o FILE.svg");
+  const DrawnMechanism drawn = DrawSpec(SpecFromInput(options.input, "draw"), options.animate);
+  std::ofstream file(options.out, std::ios::binary);
+  file << drawn.svg;
+  file.close();
+  if (!file) throw Error(fmt::format("draw: {}: cannot write the file", options.out));
+  std::cout << fmt::format("{} -> {}\n", drawn.summary, options.out);
+  return 0;
+}
+
+}  // namespace pocsynth::cli
