@@ -456,7 +456,6 @@ void AsInstantaneous(const FirstOrder& first, FiniteMobility& out) {
 // configuration is a random point at the test radius projected onto V;
 // `kernel` (if given) keeps the point on the motion's tangent.
 bool RegularMotionIsPure(const LoopKinematics& kinematics,
-                         int dof,
                          const BasisMatrix& platform,
                          const JointMatrix* kernel,
                          const FiniteOptions& options) {
@@ -473,7 +472,6 @@ bool RegularMotionIsPure(const LoopKinematics& kinematics,
   q *= options.radius / q.norm();
   LoopState state;
   if (!kinematics.Project(q, state)) return false;
-  (void)dof;
   return SameSpace(platform, PlatformTwistsAt(state.twists));
 }
 
@@ -548,8 +546,7 @@ FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first
     }
     if (regular) {
       AsInstantaneous(first, out);
-      out.pure = RegularMotionIsPure(
-          kinematics, first.dof, first.platform, &first.kernel, options);
+      out.pure = RegularMotionIsPure(kinematics, first.platform, &first.kernel, options);
       return out;
     }
   }
@@ -587,9 +584,7 @@ FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
     out.t = t;
     out.r = r;
     out.internal_dof = dof - (t + r);
-    out.pure = RegularMotionIsPure(LoopKinematics(mechanism, realisation),
-                                   dof,
-                                   platform,
+    out.pure = RegularMotionIsPure(LoopKinematics(mechanism, realisation), platform,
                                    nullptr,
                                    options);
   }

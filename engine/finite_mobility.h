@@ -130,8 +130,9 @@ FiniteMobility AnalyseFiniteMobility(const Mechanism& mechanism,
 /// result on `realisation` (DOF, t, r, its overconstraint count and the
 /// orthonormal platform twist basis at q0). Without overconstraints the
 /// closure Jacobian has full row rank and q0 is regular with no further
-/// rank computed; otherwise AnalyseFiniteMobility decides, and the
-/// instantaneous figures stay the POC engine's.
+/// rank computed; otherwise the same tests as AnalyseFiniteMobility decide,
+/// on a kernel computed with the POC engine's rank (column-pivoted QR, no
+/// SVD), and the instantaneous figures stay the POC engine's.
 FiniteMobility FiniteMobilityOfPoc(
     const Mechanism& mechanism,
     const Realisation& realisation,
