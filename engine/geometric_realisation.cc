@@ -41,18 +41,6 @@ double PointLineDistance(const Eigen::Vector3d& x, const Axis& line) {
   return (x - line.point).cross(line.direction).norm();
 }
 
-// Midpoint of the common perpendicular of two non-parallel lines.
-Eigen::Vector3d MeetingPoint(const Axis& a, const Axis& b) {
-  const Eigen::Vector3d w = a.point - b.point;
-  const double c = a.direction.dot(b.direction);
-  const double d = a.direction.dot(w);
-  const double e = b.direction.dot(w);
-  const double denominator = 1.0 - c * c;
-  const double s = (c * e - d) / denominator;
-  const double t = (e - c * d) / denominator;
-  return 0.5 * (a.point + s * a.direction + b.point + t * b.direction);
-}
-
 // Members of each class, keyed by the class id (a joint index).
 std::vector<std::vector<int>> PlaneMembers(const Closure& closure) {
   std::vector<std::vector<int>> members(closure.size());
@@ -131,6 +119,18 @@ PlaneFit FitPlane(const Closure& closure, const std::vector<Axis>& axes,
 }
 
 }  // namespace
+
+Eigen::Vector3d MeetingPoint(const Axis& a, const Axis& b) {
+  const Eigen::Vector3d w = a.point - b.point;
+  const double c = a.direction.dot(b.direction);
+  const double d = a.direction.dot(w);
+  const double e = b.direction.dot(w);
+  const double denominator = 1.0 - c * c;
+  const double s = (c * e - d) / denominator;
+  const double t = (e - c * d) / denominator;
+  return 0.5 * (a.point + s * a.direction + b.point + t * b.direction);
+}
+
 
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t salt) {
   std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (salt + 1);

@@ -73,6 +73,10 @@ Realisation RealiseGeometry(const Mechanism& mechanism, std::uint64_t seed);
 std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>& axes,
                                  double tolerance);
 
+/// Midpoint of the common perpendicular of two non-parallel lines (their
+/// meeting point when they intersect).
+Eigen::Vector3d MeetingPoint(const Axis& a, const Axis& b);
+
 /// The first relation between two axes that holds in `realisation` although
 /// the closure does not imply it (see RealiseGeometry); empty when none.
 std::string FindUnimpliedRelation(const Closure& closure, const Realisation& realisation);

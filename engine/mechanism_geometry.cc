@@ -23,18 +23,6 @@ Eigen::Vector3d ClosestOnLine(const Axis& line, const Eigen::Vector3d& x) {
   return line.point + (x - line.point).dot(line.direction) * line.direction;
 }
 
-// Midpoint of the common perpendicular of two non-parallel lines.
-Eigen::Vector3d MeetingPoint(const Axis& a, const Axis& b) {
-  const Eigen::Vector3d w = a.point - b.point;
-  const double c = a.direction.dot(b.direction);
-  const double d = a.direction.dot(w);
-  const double e = b.direction.dot(w);
-  const double denominator = 1.0 - c * c;
-  const double s = (c * e - d) / denominator;
-  const double t = (e - c * d) / denominator;
-  return 0.5 * (a.point + s * a.direction + b.point + t * b.direction);
-}
-
 // The common point of joint g's point class, and whether joints of other legs
 // share it; nullopt when g is in no class or every member is coaxial with it.
 struct SharedPoint {
