@@ -73,6 +73,22 @@ std::string RowPrismaticSql() {
       PrismaticSql("l"));
 }
 
+/// mechanisms.actuation (row_codec.h's actuation_bits; k = code & 7): the
+/// scheme count, after the best scheme's 3k (positions) or 6k (mask) bits.
+constexpr const char* kSchemeCountSql =
+    "((actuation >> (2 + (CASE WHEN actuation & 2 THEN 6 ELSE 3 END) * (code & 7))) & 65535)";
+/// The best scheme drives first joints only (motors on the base): by
+/// positions, every leg's position 0 (none) or 1; as a mask, no bit outside
+/// the first joints. Bits beyond the scheme (the count) are masked off.
+constexpr const char* kBaseActuatedSql =
+    "(CASE WHEN actuation & 2 = 0 "
+    "THEN ((actuation >> 2) & ((1 << (3 * (code & 7))) - 1) & 224694) = 0 "
+    "ELSE ((actuation >> 2) & ((1 << (6 * (code & 7))) - 1) & ~1090785345) = 0 END)";
+static_assert(actuation_bits::kBest == 2 && actuation_bits::kMaskForm == 1 &&
+              actuation_bits::kSchemeBits == 16 &&
+              actuation_bits::kFirstJointsMask == 1090785345 &&
+              actuation_bits::kBeyondFirstPositions == 224694);
+
 QuerySql BuildQuery(const Filter& filter) {
   QuerySql query;
   std::vector<std::string> terms;
@@ -109,6 +125,12 @@ QuerySql BuildQuery(const Filter& filter) {
     terms.push_back(fmt::format("((motion >> {}) & 3) = 0", motion_bits::kClass));
   }
   if (filter.pure_only) terms.push_back(fmt::format("((motion >> {}) & 1) = 1", motion_bits::kPure));
+  // mechanisms.actuation, bits of row_codec.h's actuation_bits: decided, with
+  // a valid scheme (a NULL actuation, not checked, fails both).
+  if (filter.actuated_any || filter.actuated_base) {
+    terms.push_back(fmt::format("(actuation & 1) = 0 AND {} > 0", kSchemeCountSql));
+  }
+  if (filter.actuated_base) terms.push_back(std::string(kBaseActuatedSql));
   if (filter.max_overconstraints) {
     terms.push_back(std::string(kOverconstraintsSql) + " <= ?");
     query.values.push_back(std::int64_t{*filter.max_overconstraints});
@@ -247,6 +269,7 @@ void CatalogueReader::Impl::Decode(const Statement& row, CatalogueEntry& entry) 
   const std::int64_t leg_ref = row.ColumnInt64(1);
   const int k = UnpackMechanismCode(row.ColumnInt64(2), mechanism);
   UnpackMotionCode(row.ColumnInt64(3), mechanism);
+  UnpackActuationCode(row.ColumnOptionalInt64(4), mechanism);
   if (leg_ref > 0) {
     mechanism.legs.assign(k, leg_ref);
   } else {
@@ -309,7 +332,7 @@ void CatalogueReader::Scan(const Filter& filter,
                            const std::function<bool(const CatalogueEntry&)>& visit) {
   const QuerySql query = BuildQuery(filter);
   std::string sql =
-      "SELECT id, leg_ref, code, motion FROM mechanisms" + query.where + query.order;
+      "SELECT id, leg_ref, code, motion, actuation FROM mechanisms" + query.where + query.order;
   // The computed checks drop rows after SQLite's LIMIT would have counted
   // them: then the limit is applied here.
   const bool sql_limit = filter.limit && !filter.hide_degenerate;
@@ -367,7 +390,7 @@ std::vector<TypeEntry> CatalogueReader::Types(const Filter& filter) {
 }
 
 std::optional<CatalogueEntry> CatalogueReader::Entry(std::int64_t id) {
-  Statement select(impl_->db, "SELECT id, leg_ref, code, motion FROM mechanisms WHERE id = ?1");
+  Statement select(impl_->db, "SELECT id, leg_ref, code, motion, actuation FROM mechanisms WHERE id = ?1");
   select.Bind(1, id);
   try {
     if (!select.Step()) return std::nullopt;

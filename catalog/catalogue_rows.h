@@ -58,6 +58,22 @@ struct MobilityRow {
   friend bool operator==(const MobilityRow&, const MobilityRow&) = default;
 };
 
+/// The actuation of a mechanism (engine/actuation.h): its valid schemes of
+/// driven joints. Absent from a row when it was not checked (numeric check
+/// not run: --verify none, or an immobile row).
+struct ActuationRow {
+  /// False when the actuation could not be decided (a shaky or singular
+  /// reference configuration, an undecided POC result); nothing else is set.
+  bool decided = true;
+  /// Valid schemes, 0..kMaxStoredSchemes (larger counts are stored as that).
+  int schemes = 0;
+  /// The best scheme, engine::PackScheme's form (per leg l, bits 6l..6l+5
+  /// = its driven joints); 0 when there is none.
+  std::uint64_t best = 0;
+  friend bool operator==(const ActuationRow&, const ActuationRow&) = default;
+};
+inline constexpr int kMaxStoredSchemes = 65535;
+
 /// State of an enumeration run (runs.status).
 enum class RunStatus : std::uint8_t { kRunning, kFinished, kFailed, kInterrupted };
 /// "running", "finished", "failed", "interrupted".
@@ -115,6 +131,8 @@ struct MechanismRow {
   PocStatus status = PocStatus::kDecided;
   /// Set when the numeric check was run.
   std::optional<NumericRow> numeric;
+  /// Set when the actuation was checked (with the numeric check).
+  std::optional<ActuationRow> actuation;
   /// Total joints of the legs: computed by the writer from the legs (the
   /// value given is ignored), filled by the reader.
   int joints = 0;
@@ -172,6 +190,10 @@ struct Filter {
   bool regular_only = false;
   /// Only rows whose platform motion is a displacement subgroup.
   bool pure_only = false;
+  /// Only rows with a valid actuation scheme ...
+  bool actuated_any = false;
+  /// ... whose best drives the first joint of every leg (motors on the base).
+  bool actuated_base = false;
   /// Only rows free of degenerate geometry (engine::FindDegenerateGeometry,
   /// computed from the stored legs and presets while reading: no column
   /// holds it).

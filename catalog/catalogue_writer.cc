@@ -51,13 +51,24 @@ constexpr int kBusyTimeoutMilliseconds = 10000;
 /// Mechanism rows per INSERT statement: one statement execution (cursor,
 /// VDBE setup, several mallocs in this SQLite build) serves this many rows.
 constexpr int kRowsPerInsert = 64;
-/// leg_ref, code, motion.
-constexpr int kColumnsPerRow = 3;
+/// leg_ref, code, motion, actuation.
+constexpr int kColumnsPerRow = 4;
+/// A buffered actuation that is NULL (not checked); packed actuation codes
+/// are never negative.
+constexpr std::int64_t kNullActuation = -1;
 
 std::string MultiRowInsert(int rows) {
-  std::string sql = "INSERT INTO mechanisms (leg_ref, code, motion) VALUES ";
-  for (int i = 0; i < rows; ++i) sql += i == 0 ? "(?,?,?)" : ",(?,?,?)";
+  std::string sql = "INSERT INTO mechanisms (leg_ref, code, motion, actuation) VALUES ";
+  for (int i = 0; i < rows; ++i) sql += i == 0 ? "(?,?,?,?)" : ",(?,?,?,?)";
   return sql;
+}
+
+void BindColumn(Statement& statement, int index, std::int64_t value, int column) {
+  if (column == 3 && value == kNullActuation) {
+    statement.BindNull(index);
+  } else {
+    statement.Bind(index, value);
+  }
 }
 
 /// Environment variable that caps the catalogue at this many pages, for the
@@ -158,7 +169,7 @@ struct CatalogueWriter::Impl {
   std::vector<std::pair<std::string, std::int64_t>> pending_legs;
   std::vector<std::string> pending_leg_sets;
   std::int64_t pending_mechanisms = 0;
-  /// Rows added but not yet inserted: (leg_ref, code, motion) triples, flushed every
+  /// Rows added but not yet inserted: (leg_ref, code, motion, actuation), flushed every
   /// kRowsPerInsert rows and before a commit. Their ids are known already:
   /// the writer holds the write lock for the whole batch, and ids continue
   /// from the largest.
@@ -356,6 +367,7 @@ std::int64_t CatalogueWriter::Impl::AddMechanism(const MechanismRow& row) {
   buffered.push_back(leg_ref);
   buffered.push_back(code);
   buffered.push_back(PackMotionCode(row));
+  buffered.push_back(PackActuationCode(row).value_or(kNullActuation));
   if (buffered.size() == kColumnsPerRow * kRowsPerInsert) FlushMechanisms();
   return id;
 }
@@ -364,12 +376,15 @@ void CatalogueWriter::Impl::FlushMechanisms() {
   if (buffered.empty()) return;
   if (buffered.size() == kColumnsPerRow * kRowsPerInsert) {
     for (int i = 0; i < kColumnsPerRow * kRowsPerInsert; ++i) {
-      insert_mechanisms->Bind(i + 1, buffered[i]);
+      BindColumn(*insert_mechanisms, i + 1, buffered[i], i % kColumnsPerRow);
     }
     insert_mechanisms->Run();
   } else {
     for (std::size_t i = 0; i < buffered.size(); i += kColumnsPerRow) {
-      insert_mechanism->Bind(1, buffered[i]).Bind(2, buffered[i + 1]).Bind(3, buffered[i + 2]).Run();
+      for (int c = 0; c < kColumnsPerRow; ++c) {
+        BindColumn(*insert_mechanism, c + 1, buffered[i + c], c);
+      }
+      insert_mechanism->Run();
     }
   }
   buffered.clear();

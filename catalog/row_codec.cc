@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <cstdint>
 
 #include "engine/error.h"
@@ -101,6 +102,52 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   m.instantaneous_r = static_cast<int>((row.r + Field(motion, bits::kInstantaneousR, 2)) & 3);
   m.internal_dof = static_cast<int>(Field(motion, bits::kInternalDof, 5));
   if (row.numeric) row.numeric->compared = Field(motion, bits::kCompared, 1) != 0;
+}
+
+std::optional<std::int64_t> PackActuationCode(const MechanismRow& row) {
+  namespace bits = actuation_bits;
+  if (!row.actuation) return std::nullopt;
+  const ActuationRow& a = *row.actuation;
+  if (!a.decided) return std::int64_t{1} << bits::kUndecided;
+  CheckRange(a.schemes, 0, kMaxStoredSchemes, "scheme count");
+  const int k = row.leg_count();
+  if (a.best >> (6 * k) != 0) {
+    throw Error(fmt::format("mechanism row: best scheme {:#x} drives a joint beyond leg {}", a.best,
+                            k));
+  }
+  std::int64_t positions = 0;
+  bool one_per_leg = true;
+  for (int l = 0; l < k; ++l) {
+    const unsigned leg = static_cast<unsigned>((a.best >> (6 * l)) & 63);
+    if ((leg & (leg - 1)) != 0) one_per_leg = false;  // two or more joints
+    if (leg != 0) positions |= std::int64_t{std::countr_zero(leg) + 1} << (3 * l);
+  }
+  const int best_bits = (one_per_leg ? 3 : 6) * k;
+  const std::int64_t best = one_per_leg ? positions : static_cast<std::int64_t>(a.best);
+  return (std::int64_t{!one_per_leg} << bits::kMaskForm) | (best << bits::kBest) |
+         (std::int64_t{a.schemes} << (bits::kBest + best_bits));
+}
+
+void UnpackActuationCode(std::optional<std::int64_t> actuation, MechanismRow& row) {
+  namespace bits = actuation_bits;
+  row.actuation.reset();
+  if (!actuation) return;
+  ActuationRow a;
+  a.decided = Field(*actuation, bits::kUndecided, 1) == 0;
+  const bool mask_form = Field(*actuation, bits::kMaskForm, 1) != 0;
+  const int k = row.leg_count();
+  const int best_bits = (mask_form ? 6 : 3) * k;
+  const std::int64_t best = Field(*actuation, bits::kBest, best_bits);
+  a.schemes = static_cast<int>(Field(*actuation, bits::kBest + best_bits, bits::kSchemeBits));
+  if (mask_form) {
+    a.best = static_cast<std::uint64_t>(best);
+  } else {
+    for (int l = 0; l < k; ++l) {
+      const int position = static_cast<int>((best >> (3 * l)) & 7);
+      if (position != 0) a.best |= std::uint64_t{1} << (6 * l + position - 1);
+    }
+  }
+  row.actuation = a;
 }
 
 int UnpackMechanismCode(std::int64_t code, MechanismRow& row) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -54,6 +55,31 @@ std::int64_t PackMotionCode(const MechanismRow& row);
 /// Unpacks mechanisms.motion into row.mobility; row.dof, t, r must be set
 /// (UnpackMechanismCode first).
 void UnpackMotionCode(std::int64_t motion, MechanismRow& row);
+
+/// Layout of mechanisms.actuation (schema version 3; NULL when the actuation
+/// was not checked): two flags, the best scheme, then the scheme count. The
+/// best scheme is stored by positions (3 bits per leg: the driven joint's
+/// position 1..6, 0 for none) when it drives at most one joint per leg, the
+/// usual case, else as engine::PackScheme's mask (6 bits per leg); the count
+/// follows it, at bit 2 + 3k (positions) or 2 + 6k (mask) for k legs, so a
+/// 3-leg row's value takes 3 bytes.
+namespace actuation_bits {
+inline constexpr int kUndecided = 0;   // 1 bit: nothing else set
+inline constexpr int kMaskForm = 1;    // 1 bit: the best scheme is a mask
+inline constexpr int kBest = 2;        // 3k bits (positions) or 6k bits (mask)
+inline constexpr int kSchemeBits = 16;  // the count, saturating at kMaxStoredSchemes
+/// The first joint of every leg in the mask form (bits 6l, l = 0..5): a best
+/// scheme within it has its motors on the base.
+inline constexpr std::int64_t kFirstJointsMask = 0x41041041;
+/// Positions form: position 0 or 1 in every leg (no bit of binary 110).
+inline constexpr std::int64_t kBeyondFirstPositions = 0666666;
+}  // namespace actuation_bits
+
+/// mechanisms.actuation of `row`; nullopt (NULL) when not checked. Throws
+/// Error when the best scheme names a joint beyond the row's legs.
+std::optional<std::int64_t> PackActuationCode(const MechanismRow& row);
+/// Unpacks mechanisms.actuation (nullopt = NULL) into row.actuation.
+void UnpackActuationCode(std::optional<std::int64_t> actuation, MechanismRow& row);
 
 /// mechanisms.poc_key: the indexed low bits (t, r, joints, k), whose integer
 /// order is platform motion, then simplest first.

@@ -83,12 +83,14 @@ void CheckSchema(Database& db) {
                                                 : "no schema_version in a meta table"));
   }
   if (*version < kSchemaVersion) {
-    // Version 1 stored first-order (instantaneous) mobility as the result;
-    // its rows cannot be migrated without analysing them again.
+    // Version 1 stored first-order (instantaneous) mobility as the result,
+    // version 2 no actuation; neither can be migrated without analysing the
+    // rows again.
+    const char* what = *version == 1 ? "first-order mobility" : "no actuation schemes";
     throw Error(fmt::format(
-        "{} has catalogue schema version {} (first-order mobility); this program reads version "
+        "{} has catalogue schema version {} ({}); this program reads version "
         "{}: rebuild it with `pocsynth enumerate --db NEW.db` and the parameters of its run{}",
-        db.path(), *version, kSchemaVersion, RunParametersText(db)));
+        db.path(), *version, what, kSchemaVersion, RunParametersText(db)));
   }
   if (*version != kSchemaVersion) {
     throw Error(fmt::format("{} has catalogue schema version {}; this program reads version {}",

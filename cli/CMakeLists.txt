@@ -1,5 +1,5 @@
 # cli: the pocsynth program; thin, argument parsing and printing only.
-add_library(pocsynth_cli_report analysis_report.cc degenerate_report.cc)
+add_library(pocsynth_cli_report analysis_report.cc actuation_report.cc degenerate_report.cc)
 target_link_libraries(pocsynth_cli_report
   PUBLIC pocsynth_engine nlohmann_json::nlohmann_json
   PRIVATE pocsynth_warnings)

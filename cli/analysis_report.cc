@@ -25,19 +25,8 @@ std::string PlatformPocText(const PocResult& poc) {
   if (poc.mobility.mobility_class != engine::MobilityClass::kRegular) {
     return text + " (directions of the finite motion not named)";
   }
-  std::vector<std::string> parts;
-  // A single "⊥X" (the plane normal to axis X, or the normal of a named
-  // plane) reads "t ⊥ X": the directions perpendicular to X.
-  const auto part = [](const char* symbol, const std::vector<std::string>& refs) {
-    const std::string normal = "\u22a5";
-    if (refs.size() == 1 && refs[0].rfind(normal, 0) == 0) {
-      return fmt::format("{} {} {}", symbol, normal, refs[0].substr(normal.size()));
-    }
-    return fmt::format("{} || {}", symbol, DirectionsText(refs));
-  };
-  if (poc.t > 0) parts.push_back(part("t", poc.translations.refs));
-  if (poc.r > 0) parts.push_back(part("r", poc.rotations.refs));
-  return fmt::format("{}: {}", text, fmt::join(parts, "; "));
+  return fmt::format("{}: {}", text,
+                     MotionDirectionsText(poc.t, poc.r, poc.translations, poc.rotations));
 }
 
 nlohmann::json MobilityJson(const engine::FiniteMobility& mobility) {
@@ -89,6 +78,23 @@ std::string MotionText(const PocResult& poc) {
 }
 
 }  // namespace
+
+std::string MotionDirectionsText(int t, int r, const engine::OutputDirections& translations,
+                                 const engine::OutputDirections& rotations) {
+  std::vector<std::string> parts;
+  // A single "⊥X" (the plane normal to axis X, or the normal of a named
+  // plane) reads "t ⊥ X": the directions perpendicular to X.
+  const auto part = [](const char* symbol, const std::vector<std::string>& refs) {
+    const std::string normal = "\u22a5";
+    if (refs.size() == 1 && refs[0].rfind(normal, 0) == 0) {
+      return fmt::format("{} {} {}", symbol, normal, refs[0].substr(normal.size()));
+    }
+    return fmt::format("{} || {}", symbol, DirectionsText(refs));
+  };
+  if (t > 0) parts.push_back(part("t", translations.refs));
+  if (r > 0) parts.push_back(part("r", rotations.refs));
+  return fmt::format("{}", fmt::join(parts, "; "));
+}
 
 nlohmann::json ReportJson(const Mechanism& mechanism, const PocResult& poc,
                           const engine::NumericResult* numeric) {

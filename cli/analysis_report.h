@@ -21,4 +21,9 @@ nlohmann::json ReportJson(const engine::Mechanism& mechanism, const engine::PocR
 std::string ReportText(const engine::Mechanism& mechanism, const engine::PocResult& poc,
                        const engine::NumericResult* numeric = nullptr);
 
+/// "t || L1.J3; r || any": the directions of a motion with t translations
+/// and r rotations, as the POC line prints them.
+std::string MotionDirectionsText(int t, int r, const engine::OutputDirections& translations,
+                                 const engine::OutputDirections& rotations);
+
 }  // namespace pocsynth::cli

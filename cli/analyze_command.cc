@@ -15,8 +15,10 @@
 
 #include "catalog/catalogue_reader.h"
 #include "catalog/entry_mechanism.h"
+#include "cli/actuation_report.h"
 #include "cli/analysis_report.h"
 #include "cli/degenerate_report.h"
+#include "engine/actuation.h"
 #include "engine/degenerate_geometry.h"
 #include "engine/engine_agreement.h"
 #include "engine/error.h"
@@ -120,7 +122,15 @@ Reproduction Compare(const catalog::CatalogueEntry& row, const engine::PocResult
 int RunAnalyze(const AnalyzeOptions& options) {
   std::optional<catalog::CatalogueEntry> row;
   const engine::Mechanism mechanism(SpecFromOptions(options, row));
-  const engine::PocResult poc = engine::AnalyzePoc(mechanism);
+  // Bad driven joints are refused before any analysis runs.
+  std::optional<engine::DrivenJoints> driven;
+  if (!options.actuated.empty()) driven = engine::ParseDrivenJoints(options.actuated, mechanism);
+  const engine::Realisation geometry = engine::RealiseGeometry(mechanism, engine::kDefaultPocSeed);
+  const engine::PocResult poc = engine::AnalyzePoc(mechanism, geometry);
+  const engine::ActuationAnalysis actuation(mechanism, geometry, poc);
+  const engine::ActuationSchemes schemes = actuation.Schemes(kListedSchemesJson);
+  std::optional<engine::ActuationVerdict> given;
+  if (driven) given = actuation.Check(*driven);
   std::optional<engine::NumericResult> numeric;
   // A stored row that was checked numerically is compared with a new check.
   if (options.verify || (row && row->mechanism.numeric)) {
@@ -133,6 +143,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["degenerate"] = DegenerateJson(degenerate);
+    out["actuation"] = ActuationJson(mechanism, schemes, given);
     out["geometry"] = GeometryJson(mechanism, engine::DisplayRealisation(mechanism));
     if (row) {
       out["catalogue"] = {{"db", options.db},
@@ -144,6 +155,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
     return 0;
   }
   std::string text = ReportText(mechanism, poc, verified);
+  text += ActuationText(mechanism, schemes, given);
   text += DegenerateText(degenerate);
   if (row) {
     text += fmt::format("Catalogue {} row {}: {}; stored result {}\n", options.db,

@@ -24,6 +24,8 @@ struct AnalyzeOptions {
   std::optional<std::int64_t> id;
   bool json = false;
   bool verify = false;
+  /// Driven joints to check (--actuated), engine::ParseDrivenJoints' forms.
+  std::string actuated;
 };
 
 /// Analyses and prints; returns the exit status. Throws InvalidMechanism or

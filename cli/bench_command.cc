@@ -61,7 +61,8 @@ int RunBench(const BenchOptions& options) {
   const double legs_seconds = Since(start);
   const enumerate::SymmetricSource source(legs.table.summaries, kLegs, kLegs);
 
-  auto run = [&](bool verify, bool store, const std::string& name, bool finite = true) {
+  auto run = [&](bool verify, bool store, const std::string& name, bool finite = true,
+                 bool actuation = true) {
     std::unique_ptr<catalog::CatalogueWriter> writer;
     std::vector<std::int64_t> ids;
     std::unique_ptr<enumerate::BatchSink> sink = std::make_unique<CountingSink>();
@@ -79,6 +80,7 @@ int RunBench(const BenchOptions& options) {
     pipeline.end = source.size();
     pipeline.analysis.verify_mobile = verify;
     pipeline.analysis.finite_mobility = finite;
+    pipeline.analysis.actuation = actuation;
     const auto t0 = std::chrono::steady_clock::now();
     const auto summary = enumerate::RunPipeline(source, legs.table, *sink, pipeline);
     if (writer) {
@@ -102,7 +104,10 @@ int RunBench(const BenchOptions& options) {
   const auto [store_seconds, stored] = run(false, true, "store");
   const auto [first_order_seconds, first_order] = run(false, true, "first_order", false);
   const auto [verify_seconds, verified] = run(true, true, "verify");
+  const auto [unactuated_seconds, unactuated] = run(true, true, "verify_unactuated", true, false);
   const std::uintmax_t bytes = std::filesystem::file_size(dir / "store.db");
+  // The default enumeration (numeric check and actuation on mobile rows).
+  const std::uintmax_t verified_bytes = std::filesystem::file_size(dir / "verify.db");
   std::filesystem::remove_all(dir);
 
   const double candidates = static_cast<double>(source.size());
@@ -125,9 +130,14 @@ int RunBench(const BenchOptions& options) {
       {"verified", verified.verified},
       {"verified_seconds", verify_seconds},
       {"verified_per_second", static_cast<double>(verified.verified) / verify_seconds},
+      {"verified_without_actuation_seconds", unactuated_seconds},
+      {"actuation_to_without_ratio", unactuated_seconds / verify_seconds},
       {"catalogue_bytes", bytes},
       {"catalogue_bytes_per_row", static_cast<double>(bytes - std::min(bytes, legs_bytes)) /
                                       static_cast<double>(std::max<std::uint64_t>(stored.stored, 1))},
+      {"verified_catalogue_bytes_per_row",
+       static_cast<double>(verified_bytes - std::min(verified_bytes, legs_bytes)) /
+           static_cast<double>(std::max<std::uint64_t>(verified.stored, 1))},
       {"peak_rss_bytes", PeakRssBytes()}};
   if (options.json) {
     std::printf("%s\n", out.dump(2).c_str());
@@ -145,8 +155,11 @@ int RunBench(const BenchOptions& options) {
               "analysis (finite/first-order rate %.2f; %llu rows not regular)\n",
               candidates / first_order_seconds, first_order_seconds / store_seconds,
               static_cast<unsigned long long>(stored.by_class[1] + stored.by_class[2]));
-  std::printf("  with the numeric check:    %.0f mechanisms/s end to end, %.0f verified/s\n",
-              candidates / verify_seconds, out["verified_per_second"].get<double>());
+  std::printf("  with the numeric check:    %.0f mechanisms/s end to end, %.0f verified/s, "
+              "actuation schemes included (rate with/without them %.2f; %.1f bytes/row)\n",
+              candidates / verify_seconds, out["verified_per_second"].get<double>(),
+              unactuated_seconds / verify_seconds,
+              out["verified_catalogue_bytes_per_row"].get<double>());
   std::printf("  peak RSS: %.1f MiB\n", static_cast<double>(PeakRssBytes()) / (1 << 20));
   return 0;
 }

@@ -1,6 +1,8 @@
 // Catalogue rows from analysed items, and the committing writer stage.
 #include "cli/catalogue_sink.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 namespace pocsynth::cli {
@@ -57,6 +59,13 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
     numeric.compared = item.compared;
     numeric.status = static_cast<catalog::NumericStatus>(item.numeric_status);
     row.numeric = numeric;
+  }
+  if (item.actuation_run) {
+    catalog::ActuationRow actuation;
+    actuation.decided = item.actuation_decided;
+    actuation.schemes = std::min(item.schemes, catalog::kMaxStoredSchemes);
+    actuation.best = item.best_scheme;
+    row.actuation = actuation;
   }
   return row;
 }

@@ -242,6 +242,12 @@ int Enumerate(const EnumerateOptions& options) {
               static_cast<unsigned long long>(summary.by_class[0]),
               static_cast<unsigned long long>(summary.by_class[1]),
               static_cast<unsigned long long>(summary.by_class[2]));
+  std::printf("this run by actuation: %llu with a valid scheme of motors, %llu of them with "
+              "the best on the base, %llu undecided (not regular)%s\n",
+              static_cast<unsigned long long>(summary.actuated),
+              static_cast<unsigned long long>(summary.base_actuated),
+              static_cast<unsigned long long>(summary.actuation_undecided),
+              options.verify == "none" ? "; not checked: --verify none" : "");
   // Count through the writer's own connection (small page cache, no memory
   // map): peak memory must not grow with the size of the catalogue.
   catalog::CatalogueReader reader(writer.database());

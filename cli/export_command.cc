@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 
 #include "cli/drawing_caption.h"
+#include "engine/actuation.h"
 #include "engine/error.h"
+#include "engine/mobility.h"
 #include "engine/mechanism_geometry.h"
 #include "mjcf/mjcf_model.h"
 
@@ -21,13 +23,24 @@ int RunExport(const ExportOptions& options) {
   mjcf::MjcfOptions mjcf_options;
   mjcf_options.model_name =
       mechanism.spec().name.empty() ? NotationOf(mechanism) : mechanism.spec().name;
+  // Motors on the best actuation scheme (a topological fact: decided on the
+  // POC route's realisation, valid for the drawn one too).
+  const engine::Realisation generic = engine::RealiseGeometry(mechanism, engine::kDefaultPocSeed);
+  const engine::PocResult poc = engine::AnalyzePoc(mechanism, generic, /*name_directions=*/false);
+  const engine::ActuationSchemes schemes =
+      engine::ActuationAnalysis(mechanism, generic, poc).Schemes(1);
+  if (!schemes.schemes.empty()) mjcf_options.actuated = schemes.schemes.front();
   const std::string xml = mjcf::MjcfModel(mechanism, realisation, mjcf_options);
   std::ofstream file(options.out, std::ios::binary);
   file << xml;
   file.close();
   if (!file) throw Error(fmt::format("export: {}: cannot write the file", options.out));
-  std::cout << fmt::format("{}: {} joints, {} legs -> {}\n", NotationOf(mechanism),
-                           mechanism.total_joints(), mechanism.leg_count(), options.out);
+  std::cout << fmt::format("{}: {} joints, {} legs, {} -> {}\n", NotationOf(mechanism),
+                           mechanism.total_joints(), mechanism.leg_count(),
+                           mjcf_options.actuated.empty()
+                               ? std::string("no actuators (no valid actuation scheme)")
+                               : "motors on " + engine::DrivenJointsText(mjcf_options.actuated),
+                           options.out);
   return 0;
 }
 

@@ -63,7 +63,12 @@ int main(int argc, char** argv) {
   analyze_cmd->add_flag("--verify", analyze.verify,
                         "add the numeric screw-theory check (always run for a verified "
                         "catalogue row)");
+  analyze_cmd->add_option("--actuated", analyze.actuated,
+                          "driven joints to check: L1.J3,L2.J3,L3.J3 or the compact form 3/3/3 "
+                          "(per leg the driven joint positions, '-' for none); valid when, "
+                          "with them locked, the platform cannot move");
   Example(analyze_cmd, "pocsynth analyze --leg \"R||R||R||P\" --legs 3 --base coplanar --platform coplanar");
+  Example(analyze_cmd, "pocsynth analyze --leg U-P-S --legs 6 --actuated 3/3/3/3/3/3");
 
   cli::EnumerateOptions enumerate;
   CLI::App* enumerate_cmd =
@@ -112,6 +117,9 @@ int main(int argc, char** argv) {
                       "geometry)");
   query_cmd->add_flag("--pure", query.pure,
                       "only rows whose platform motion is a displacement subgroup (pure)");
+  query_cmd->add_option("--actuated", query.actuated,
+                        "base: only rows whose best actuation scheme drives first joints only "
+                        "(motors on the base); any: only rows with a valid scheme");
   query_cmd->add_option("--group-by", query.group_by,
                         "type: one line per type with its count and first id (empty: rows)");
   query_cmd->add_option("--limit", query.limit, "at most this many rows or types (default: all)");

@@ -1,6 +1,8 @@
 // The query command: a filter for the reader, then one of three printers.
 #include "cli/query_command.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +12,7 @@
 
 #include "catalog/catalogue_reader.h"
 #include "cli/enumerate_command.h"
+#include "engine/actuation.h"
 #include "engine/engine_agreement.h"
 #include "engine/error.h"
 
@@ -38,6 +41,36 @@ std::string CsvField(const std::string& text) {
 
 engine::Verdict VerdictOfRow(const catalog::NumericRow& numeric) {
   return engine::VerdictOf(numeric.compared, numeric.agrees);
+}
+
+// The row's actuation: its status, scheme count and best scheme (compact).
+nlohmann::json ActuationJsonOf(const catalog::MechanismRow& m) {
+  if (!m.actuation) return {{"status", "not checked"}};
+  if (!m.actuation->decided) return {{"status", "undecided"}};
+  nlohmann::json out = {{"status", "decided"}, {"schemes", m.actuation->schemes}};
+  if (m.actuation->schemes > 0) {
+    const engine::DrivenJoints best = engine::UnpackScheme(m.actuation->best, m.leg_count());
+    out["best"] = engine::CompactScheme(best, m.leg_count());
+    out["best_joints"] = engine::DrivenJointsText(best);
+    out["base_mounted"] = std::all_of(best.begin(), best.end(),
+                                      [](const engine::JointRef& ref) { return ref.joint == 0; });
+  }
+  return out;
+}
+
+// "motors 1/1/1 (27 schemes)": the best actuation scheme in compact form
+// (per leg the driven joint positions, '-' for none) and how many are valid.
+std::string ActuationText(const catalog::MechanismRow& m) {
+  if (!m.actuation) return "actuation not checked";
+  if (!m.actuation->decided) return "actuation undecided";
+  if (m.actuation->schemes == 0) return "no valid motors";
+  return fmt::format("motors {} ({} scheme{})",
+                     engine::CompactScheme(engine::UnpackScheme(m.actuation->best, m.leg_count()),
+                                           m.leg_count()),
+                     m.actuation->schemes == catalog::kMaxStoredSchemes
+                         ? fmt::format("{} or more", m.actuation->schemes)
+                         : std::to_string(m.actuation->schemes),
+                     m.actuation->schemes == 1 ? "" : "s");
 }
 
 nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
@@ -78,6 +111,7 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                                      static_cast<engine::NumericStatus>(m.numeric->status))},
                       {"verdict", engine::VerdictText(verdict)}};
   }
+  out["actuation"] = ActuationJsonOf(m);
   return out;
 }
 
@@ -148,6 +182,16 @@ catalog::Filter FilterOf(const QueryOptions& options) {
   filter.mobile_only = !options.all;
   filter.regular_only = !options.all;
   filter.pure_only = options.pure;
+  if (!options.actuated.empty()) {
+    if (options.actuated != "base" && options.actuated != "any") {
+      throw Error(fmt::format(
+          "query: --actuated '{}': expected base (the best scheme's motors all on the base) or "
+          "any (some valid scheme)",
+          options.actuated));
+    }
+    filter.actuated_base = options.actuated == "base";
+    filter.actuated_any = true;
+  }
   filter.hide_degenerate = !options.all;
   if (options.limit) filter.limit = *options.limit;
   return filter;
@@ -157,7 +201,8 @@ void PrintCsvHeader(bool types) {
   std::cout << (types ? "count," : "")
             << "id,legs,joints,dof,t,r,label,base,platform,notation,loops,numeric_dof,"
                "numeric_t,numeric_r,full_cycle,agrees,mobility_class,instantaneous_dof,"
-               "instantaneous_t,instantaneous_r,internal_dof,pure\n";
+               "instantaneous_t,instantaneous_r,internal_dof,pure,actuation_status,schemes,"
+               "best_scheme,base_actuated\n";
 }
 
 void PrintCsvRow(const catalog::CatalogueEntry& e) {
@@ -177,15 +222,22 @@ void PrintCsvRow(const catalog::CatalogueEntry& e) {
     std::cout << ",,,,,";
   }
   const catalog::MobilityRow& mobility = m.mobility;
-  std::cout << fmt::format("{},{},{},{},{},{}\n", MobilityClassName(mobility.mobility_class),
+  std::cout << fmt::format("{},{},{},{},{},{},", MobilityClassName(mobility.mobility_class),
                            mobility.instantaneous_dof, mobility.instantaneous_t,
                            mobility.instantaneous_r, mobility.internal_dof, mobility.pure ? 1 : 0);
+  const nlohmann::json actuation = ActuationJsonOf(m);
+  std::cout << fmt::format(
+      "{},{},{},{}\n", actuation["status"].get<std::string>(),
+      actuation.contains("schemes") ? std::to_string(actuation["schemes"].get<int>()) : "",
+      actuation.contains("best") ? actuation["best"].get<std::string>() : "",
+      actuation.contains("base_mounted") ? (actuation["base_mounted"].get<bool>() ? "1" : "0")
+                                         : "");
 }
 
 std::string TextRow(const catalog::CatalogueEntry& e) {
   const auto& m = e.mechanism;
-  return fmt::format("{:>8}  DOF {}  {:<5} {}  ({}{})", m.id, m.dof, e.label, e.display_notation,
-                     NumericText(m), MobilityNote(m.mobility));
+  return fmt::format("{:>8}  DOF {}  {:<5} {}  ({}{}; {})", m.id, m.dof, e.label,
+                     e.display_notation, NumericText(m), MobilityNote(m.mobility), ActuationText(m));
 }
 
 int RunTypes(catalog::CatalogueReader& reader, const catalog::Filter& filter,

@@ -22,6 +22,9 @@ struct QueryOptions {
   /// Every stored row; else only mobile rows free of degenerate geometry.
   bool all = false;
   bool pure = false;  ///< only rows whose platform motion is a displacement subgroup
+  /// "base": only rows whose best actuation scheme has every motor on the
+  /// base; "any": only rows with a valid scheme; empty: no condition.
+  std::string actuated;
   std::string group_by;  ///< "type" or empty
   std::optional<long long> limit;
   bool json = false;

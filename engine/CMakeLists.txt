@@ -11,7 +11,9 @@ add_library(pocsynth_engine
   direction_realisation.cc
   subspace.cc
   leg_poc.cc
+  direction_names.cc
   mobility.cc
+  actuation.cc
   twist_space.cc
   geometric_realisation.cc
   loop_kinematics.cc

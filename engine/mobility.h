@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/direction_names.h"
 #include "engine/finite_mobility.h"
+#include "engine/geometric_realisation.h"
 #include "engine/leg_poc.h"
 #include "engine/mechanism.h"
 #include "engine/subspace.h"
@@ -32,12 +34,6 @@ struct LoopResult {
   int xi_t = 0;
   int xi_r = 0;
   int xi() const { return xi_t + xi_r; }
-};
-
-/// Output directions, named by joint references: a direction along/about a
-/// joint axis is "L4.J3"; a plane normal to a joint axis is "⊥L1.J1".
-struct OutputDirections {
-  std::vector<std::string> refs;
 };
 
 struct PocResult {
@@ -71,6 +67,11 @@ inline constexpr std::uint64_t kDefaultPocSeed = 0x5eed;
 /// says regular with the first-order figures): for the benchmark that
 /// measures what the finite analysis costs, never for a result.
 PocResult AnalyzePoc(const Mechanism& mechanism, std::uint64_t seed = kDefaultPocSeed,
+                     bool name_directions = true, bool finite_mobility = true);
+/// The same on a given realisation: `RealiseGeometry(mechanism, seed)` for
+/// the result above; for callers that use the realisation again (the
+/// actuation analysis).
+PocResult AnalyzePoc(const Mechanism& mechanism, const Realisation& geometry,
                      bool name_directions = true, bool finite_mobility = true);
 
 }  // namespace pocsynth::engine

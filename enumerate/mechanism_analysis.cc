@@ -5,6 +5,7 @@
 
 #include <oneapi/tbb/parallel_for.h>
 
+#include "engine/actuation.h"
 #include "engine/engine_agreement.h"
 #include "engine/error.h"
 #include "engine/mechanism.h"
@@ -71,9 +72,10 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
   try {
     const engine::Mechanism mechanism = MechanismOf(item, table);
     out.closure_signature = ClosureSignature(mechanism);
+    const engine::Realisation geometry =
+        engine::RealiseGeometry(mechanism, engine::kDefaultPocSeed);
     const engine::PocResult poc =
-        engine::AnalyzePoc(mechanism, engine::kDefaultPocSeed,
-                           /*name_directions=*/false, options.finite_mobility);
+        engine::AnalyzePoc(mechanism, geometry, /*name_directions=*/false, options.finite_mobility);
     out.outcome = Outcome::kAnalysed;
     out.dof = poc.dof;
     out.t = poc.t;
@@ -101,6 +103,14 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
       out.numeric_status = numeric.status;
       out.agrees = engine::EnginesAgree(poc, numeric);
       out.compared = engine::EnginesComparable(poc, numeric);
+      // Which joints can drive it: the count and the best scheme only.
+      if (!options.actuation) return out;
+      const engine::ActuationSchemes schemes =
+          engine::ActuationAnalysis(mechanism, geometry, poc).Schemes(1);
+      out.actuation_run = true;
+      out.actuation_decided = schemes.decided;
+      out.schemes = schemes.count;
+      if (!schemes.schemes.empty()) out.best_scheme = engine::PackScheme(schemes.schemes.front());
     }
   } catch (const InvalidMechanism&) {
     out.outcome = Outcome::kInvalid;

@@ -37,6 +37,9 @@ struct AnalysisOptions {
   /// The finite-mobility analysis of the POC route (always on for results;
   /// off only to measure its cost in the benchmark).
   bool finite_mobility = true;
+  /// The actuation schemes, with the numeric check (always on for results;
+  /// off only to measure their cost in the benchmark).
+  bool actuation = true;
 };
 
 enum class Outcome : std::uint8_t {
@@ -73,6 +76,13 @@ struct AnalysedItem {
   bool agrees = false;
   bool compared = false;  ///< engine::EnginesComparable
   engine::NumericStatus numeric_status = engine::NumericStatus::kOk;
+  /// Actuation, checked with the numeric check (engine/actuation.h) on the
+  /// POC route's realisation: decided, the valid schemes and the best one
+  /// (engine::PackScheme; 0 when none).
+  bool actuation_run = false;
+  bool actuation_decided = false;
+  int schemes = 0;
+  std::uint64_t best_scheme = 0;
 };
 
 /// Builds the mechanism spec of an item (legs in order, presets).

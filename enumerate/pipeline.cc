@@ -2,6 +2,8 @@
 // same whatever the thread count.
 #include "enumerate/pipeline.h"
 
+#include "engine/actuation.h"
+
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -50,6 +52,11 @@ class Deduplicator {
       ++summary.by_class[static_cast<int>(item.mobility_class)];
       summary.mobile += item.dof > 0;
       summary.verified += item.numeric_run;
+      if (item.actuation_run) {
+        summary.actuation_undecided += !item.actuation_decided;
+        summary.actuated += item.schemes > 0;
+        summary.base_actuated += item.schemes > 0 && engine::IsBaseMounted(item.best_scheme);
+      }
       kept.push_back(std::move(item));
     }
     return kept;

@@ -137,8 +137,8 @@ std::string MjcfModel(const engine::Mechanism& mechanism, const engine::Realisat
     xml += "  </equality>\n";
   }
   if (options.actuated.empty()) {
-    xml += "  <!-- ACTUATION HOOK: no actuators yet. MjcfOptions::actuated puts a <motor> on\n"
-           "       each joint of an actuation scheme (cli-contract.md \"Actuation\"). -->\n";
+    xml += "  <!-- No actuators: no valid actuation scheme was given (a rigid or non-regular\n"
+           "       mechanism, or none of its joint sets controls the platform). -->\n";
   } else {
     xml += "  <actuator>\n";
     for (const engine::JointRef& ref : options.actuated) {

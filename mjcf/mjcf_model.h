@@ -14,9 +14,9 @@ namespace pocsynth::mjcf {
 
 struct MjcfOptions {
   std::string model_name = "pocsynth";
-  /// Actuation hook: a <motor> on each joint given here. The valid actuation
-  /// schemes come from the actuation analysis (cli-contract.md
-  /// "Actuation"), not yet wired; empty writes a marked placeholder.
+  /// A <motor> on each joint given here: `export` passes the best valid
+  /// actuation scheme (engine/actuation.h); empty writes no actuator and a
+  /// comment that says so.
   std::vector<engine::JointRef> actuated;
 };
 

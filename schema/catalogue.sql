@@ -1,7 +1,8 @@
--- pocsynth catalogue schema, version 2 (documented in schema/README.md).
+-- pocsynth catalogue schema, version 3 (documented in schema/README.md).
 -- Version 2: dof, t, r, label and the query key hold the finite mobility
 -- (design.md section 7); the column motion holds its class and the
--- first-order figures. A version 1 catalogue is refused, never misread.
+-- first-order figures. Version 3: the column actuation holds the valid
+-- actuation schemes (issue 13). An older catalogue is refused, never misread.
 --
 -- This file is embedded in the program at build time and executed as one
 -- script on a new catalogue; every statement is idempotent (IF NOT EXISTS,
@@ -14,7 +15,7 @@ CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
   value NOT NULL
 ) WITHOUT ROWID;
-INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 2);
+INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 3);
 
 -- Base/platform arrangement presets (mechanism-format.md section 4); the id
 -- is the value stored in mechanisms.code.
@@ -51,6 +52,22 @@ CREATE TABLE IF NOT EXISTS mobility_classes (
 );
 INSERT OR IGNORE INTO mobility_classes (id, name) VALUES
   (0, 'regular'), (1, 'shaky'), (2, 'singular');
+
+-- The driven joints of one leg in the compact scheme form: mask bit j is
+-- joint j + 1; "1", "1+3", "-" for none. The views write a best scheme leg
+-- by leg from it ("1/1/1", "3/3/-/3").
+CREATE TABLE IF NOT EXISTS scheme_legs (
+  mask INTEGER PRIMARY KEY,
+  text TEXT NOT NULL
+);
+INSERT OR IGNORE INTO scheme_legs (mask, text)
+WITH RECURSIVE masks (mask) AS (SELECT 0 UNION ALL SELECT mask + 1 FROM masks WHERE mask < 63)
+SELECT mask, CASE WHEN mask = 0 THEN '-' ELSE
+  rtrim(CASE WHEN mask & 1 THEN '1+' ELSE '' END || CASE WHEN mask & 2 THEN '2+' ELSE '' END ||
+        CASE WHEN mask & 4 THEN '3+' ELSE '' END || CASE WHEN mask & 8 THEN '4+' ELSE '' END ||
+        CASE WHEN mask & 16 THEN '5+' ELSE '' END || CASE WHEN mask & 32 THEN '6+' ELSE '' END,
+        '+') END
+FROM masks;
 
 -- One row per distinct leg. `matrix` is the closed ordered topology matrix
 -- as compact JSON ("[[8,1],[1,9]]"), the leg's identity; `chain` is its
@@ -120,6 +137,19 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --   bit  17     compared        the two routes decided comparable finite
 --                               results (numeric check rows; else 0)
 --
+-- actuation, the valid actuation schemes (engine/actuation.h): NULL when not
+-- checked (checked with the numeric check, so never with --verify none);
+-- for k legs:
+--   bit   0     undecided       1: not decided (a shaky or singular
+--                               reference configuration); nothing else set
+--   bit   1     mask form       the best scheme drives two joints of a leg
+--   bits  2-    best scheme     by positions (mask form 0, 3k bits): leg l's
+--                               driven joint position 1..6, or 0 for none,
+--                               at bits 2 + 3l .. 4 + 3l; as a mask (mask
+--                               form 1, 6k bits): bit 2 + 6l + j = joint
+--                               j + 1 of leg l
+--   next 16     schemes         valid schemes, 65535 standing for more
+--
 -- poc_key is the only generated column: SQLite computes every generated
 -- column of a row on INSERT, and the other fields would triple the cost
 -- of an insert; the view computes them on read instead.
@@ -128,6 +158,7 @@ CREATE TABLE IF NOT EXISTS mechanisms (
   leg_ref INTEGER NOT NULL,
   code    INTEGER NOT NULL,
   motion  INTEGER NOT NULL DEFAULT 0,
+  actuation INTEGER,
   poc_key INTEGER AS (code & 8191) VIRTUAL
 );
 
@@ -197,7 +228,33 @@ SELECT id, leg_ref,
   (((code >> 9) & 3) + ((motion >> 10) & 3)) & 3 AS instantaneous_r,
   (motion >> 12) & 31 AS internal_dof,
   (motion >> 2) & 1 AS pure,
-  CASE WHEN (code >> 26) & 1 THEN (motion >> 17) & 1 END AS compared
+  CASE WHEN (code >> 26) & 1 THEN (motion >> 17) & 1 END AS compared,
+  CASE WHEN actuation IS NULL THEN 'not checked'
+       WHEN actuation & 1 THEN 'undecided' ELSE 'decided' END AS actuation_status,
+  CASE WHEN actuation & 1 = 0 THEN
+    (actuation >> (2 + (CASE WHEN actuation & 2 THEN 6 ELSE 3 END) * (code & 7))) & 65535
+  END AS schemes,
+  -- The best scheme as a mask (bit 6l + j = joint j + 1 of leg l) whatever
+  -- its stored form; NULL when there is none.
+  CASE WHEN actuation & 1 = 0 AND
+            (actuation >> (2 + (CASE WHEN actuation & 2 THEN 6 ELSE 3 END) * (code & 7)))
+              & 65535 > 0 THEN
+    CASE WHEN actuation & 2 THEN (actuation >> 2) & ((1 << (6 * (code & 7))) - 1) ELSE
+      (SELECT sum(CASE WHEN (actuation >> (2 + 3 * p.leg)) & 7 > 0
+                       THEN 1 << (6 * p.leg + ((actuation >> (2 + 3 * p.leg)) & 7) - 1)
+                       ELSE 0 END)
+       FROM (SELECT 0 AS leg UNION ALL SELECT 1 UNION ALL SELECT 2 UNION ALL SELECT 3
+             UNION ALL SELECT 4 UNION ALL SELECT 5) AS p
+       WHERE p.leg < (code & 7)) END
+  END AS best_scheme_mask,
+  -- The best scheme drives first joints only (motors on the base); NULL
+  -- where the actuation was not decided.
+  CASE WHEN actuation & 1 = 0 THEN
+    (actuation >> (2 + (CASE WHEN actuation & 2 THEN 6 ELSE 3 END) * (code & 7))) & 65535 > 0
+    AND CASE WHEN actuation & 2
+             THEN ((actuation >> 2) & ((1 << (6 * (code & 7))) - 1) & ~1090785345) = 0
+             ELSE ((actuation >> 2) & ((1 << (3 * (code & 7))) - 1) & 224694) = 0 END END
+    AS base_actuated
 FROM mechanisms;
 
 -- Every (mechanism, position, leg) triple, position 1 = leg 1: join it with
@@ -231,7 +288,23 @@ SELECT m.id,
        m.numeric_dof, m.numeric_t, m.numeric_r, m.full_cycle, m.agrees,
        ns.name AS numeric_status, m.poc_key,
        mc.name AS mobility_class, m.instantaneous_dof, m.instantaneous_t,
-       m.instantaneous_r, m.internal_dof, m.pure, m.compared
+       m.instantaneous_r, m.internal_dof, m.pure, m.compared,
+       m.actuation_status, m.schemes,
+       -- "1/1/1": per leg its driven joints, legs joined by '/'.
+       CASE WHEN m.best_scheme_mask IS NOT NULL THEN
+         (SELECT text FROM scheme_legs WHERE mask = m.best_scheme_mask & 63)
+         || CASE WHEN m.k > 1 THEN '/' || (SELECT text FROM scheme_legs
+              WHERE mask = (m.best_scheme_mask >> 6) & 63) ELSE '' END
+         || CASE WHEN m.k > 2 THEN '/' || (SELECT text FROM scheme_legs
+              WHERE mask = (m.best_scheme_mask >> 12) & 63) ELSE '' END
+         || CASE WHEN m.k > 3 THEN '/' || (SELECT text FROM scheme_legs
+              WHERE mask = (m.best_scheme_mask >> 18) & 63) ELSE '' END
+         || CASE WHEN m.k > 4 THEN '/' || (SELECT text FROM scheme_legs
+              WHERE mask = (m.best_scheme_mask >> 24) & 63) ELSE '' END
+         || CASE WHEN m.k > 5 THEN '/' || (SELECT text FROM scheme_legs
+              WHERE mask = (m.best_scheme_mask >> 30) & 63) ELSE '' END
+       END AS best_scheme,
+       m.base_actuated
 FROM mechanisms_unpacked AS m
 LEFT JOIN legs AS l ON l.id = m.leg_ref
 LEFT JOIN leg_sets AS s ON s.id = -m.leg_ref

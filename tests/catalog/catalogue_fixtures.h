@@ -135,6 +135,14 @@ class SyntheticRows {
       row.numeric->full_cycle = Uniform(0, 1) == 1;
       row.numeric->status = static_cast<NumericStatus>(Uniform(0, 3));
     }
+    if (row.dof > 0) {
+      // Checked with the numeric check: a scheme count and a best scheme of
+      // one joint per leg among the first three, as enumerated rows have.
+      ActuationRow actuation;
+      actuation.schemes = Uniform(1, 150);
+      for (int l = 0; l < k; ++l) actuation.best |= std::uint64_t{1} << (6 * l + Uniform(0, 2));
+      row.actuation = actuation;
+    }
     return row;
   }
 

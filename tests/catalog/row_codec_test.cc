@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "catalog/database.h"
 #include "catalog/schema.h"
@@ -160,6 +163,106 @@ TEST(CatalogRowCodec, UnpackedViewDecodesLikeTheCode) {
     EXPECT_EQ(select.ColumnInt64(21), PocKey(row.t, row.r, row.joints, row.leg_count()));
     EXPECT_EQ(select.ColumnText(22), engine::MotionLabel(row.t, row.r));
   }
+}
+
+// A random actuation for a row of k legs: undecided, none, or a best scheme
+// of up to 6 driven joints (sometimes two in one leg: the mask form).
+std::optional<ActuationRow> RandomActuation(std::mt19937& random, int k) {
+  const auto uniform = [&](int low, int high) {
+    return std::uniform_int_distribution<int>(low, high)(random);
+  };
+  const int kind = uniform(0, 5);
+  if (kind == 0) return std::nullopt;
+  ActuationRow a;
+  if (kind == 1) {
+    a.decided = false;
+    return a;
+  }
+  a.schemes = kind == 2 ? 0 : uniform(1, kMaxStoredSchemes);
+  if (a.schemes == 0) return a;
+  const bool two_in_a_leg = kind == 5;
+  for (int l = 0; l < k; ++l) {
+    if (uniform(0, 3) == 0) continue;  // a leg without a motor
+    a.best |= std::uint64_t{1} << (6 * l + uniform(0, 5));
+    if (two_in_a_leg) a.best |= std::uint64_t{1} << (6 * l + uniform(0, 5));
+  }
+  if (a.best == 0) a.best = 1;
+  return a;
+}
+
+// The compact form written independently of the view: per leg the driven
+// positions joined by '+', '-' for none, legs joined by '/'.
+std::string CompactText(std::uint64_t best, int k) {
+  std::string out;
+  for (int l = 0; l < k; ++l) {
+    std::string leg;
+    for (int j = 0; j < 6; ++j) {
+      if ((best >> (6 * l + j)) & 1U) leg += (leg.empty() ? "" : "+") + std::to_string(j + 1);
+    }
+    out += (l ? "/" : "") + (leg.empty() ? "-" : leg);
+  }
+  return out;
+}
+
+TEST(CatalogRowCodec, ActuationRoundTripsAndTheViewDecodesIt) {
+  Database db(":memory:");
+  ApplySchema(db);
+  Statement insert(db,
+                   "INSERT INTO mechanisms (id, leg_ref, code, actuation) VALUES (?1, 1, ?2, ?3)");
+  std::mt19937 random(13);
+  std::vector<MechanismRow> rows;
+  for (int i = 0; i < 3000; ++i) {
+    MechanismRow row = RandomRow(random);
+    row.actuation = RandomActuation(random, row.leg_count());
+    const std::optional<std::int64_t> packed = PackActuationCode(row);
+    EXPECT_EQ(packed.has_value(), row.actuation.has_value());
+    MechanismRow back = row;
+    UnpackActuationCode(packed, back);
+    ASSERT_EQ(back.actuation, row.actuation) << "row " << i;
+    insert.Bind(1, i).Bind(2, PackMechanismCode(row, row.joints)).Bind(3, packed).Run();
+    rows.push_back(std::move(row));
+  }
+  Statement select(db,
+                   "SELECT actuation_status, schemes, best_scheme, base_actuated FROM "
+                   "mechanisms_readable ORDER BY id");
+  int base = 0;
+  for (const MechanismRow& row : rows) {
+    ASSERT_TRUE(select.Step());
+    const std::string status = select.ColumnText(0);
+    if (!row.actuation) {
+      EXPECT_EQ(status, "not checked");
+      EXPECT_TRUE(select.ColumnIsNull(1));
+      continue;
+    }
+    if (!row.actuation->decided) {
+      EXPECT_EQ(status, "undecided");
+      EXPECT_TRUE(select.ColumnIsNull(1) && select.ColumnIsNull(2) && select.ColumnIsNull(3));
+      continue;
+    }
+    EXPECT_EQ(status, "decided");
+    EXPECT_EQ(select.ColumnInt(1), row.actuation->schemes);
+    if (row.actuation->schemes == 0) {
+      EXPECT_TRUE(select.ColumnIsNull(2));
+      EXPECT_EQ(select.ColumnInt(3), 0);
+      continue;
+    }
+    EXPECT_EQ(select.ColumnText(2), CompactText(row.actuation->best, row.leg_count()));
+    bool first_only = true;
+    for (int l = 0; l < row.leg_count(); ++l) {
+      first_only = first_only && ((row.actuation->best >> (6 * l)) & 62) == 0;
+    }
+    EXPECT_EQ(select.ColumnInt(3), first_only ? 1 : 0) << CompactText(row.actuation->best, row.leg_count());
+    base += first_only;
+  }
+  EXPECT_GT(base, 50);  // the random rows hold base-mounted schemes too
+}
+
+TEST(CatalogRowCodec, ATypicalActuationFitsInThreeBytes) {
+  // 3 legs, one motor per leg at joint 5, 200 schemes: positions form, below
+  // 2^23 (SQLite's 3-byte integers).
+  MechanismRow row = testing::Mechanism({1, 1, 1}, 3, 3, 0, {3, 3});
+  row.actuation = ActuationRow{true, 200, (1u << 4) | (1u << 10) | (1u << 16)};
+  EXPECT_LT(*PackActuationCode(row), std::int64_t{1} << 23);
 }
 
 TEST(CatalogRowCodec, LegSetJsonRoundTrips) {

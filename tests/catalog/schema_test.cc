@@ -23,10 +23,12 @@ using testing::Mechanism;
 
 /// Issue 5's budget of 32 bytes, including the query index, plus the one
 /// record-header byte of schema version 2's motion column (its value takes no
-/// byte on a regular row). The synthetic rows below (every row checked, k up
-/// to 6) take 32.2 bytes in v2; the enumerated catalogue of `pocsynth bench`
-/// stays within issue 5's 32 (README, performance table).
-constexpr double kMaxBytesPerMechanismRow = 33.0;
+/// byte on a regular row) and schema version 3's actuation column: one
+/// header byte, and 3 value bytes (4 for 5-6 legs) on a mobile checked row
+/// (NULL elsewhere). The synthetic rows below (every row checked, 6 in 7
+/// mobile, k up to 6) take 32.2 bytes in v2 and 35.9 in v3; enumerated
+/// 3-leg catalogues take less (README, performance table).
+constexpr double kMaxBytesPerMechanismRow = 36.0;
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
@@ -135,7 +137,7 @@ TEST(CatalogSchema, MechanismLegsViewListsEveryPosition) {
             "2:3=R_|_R-P-R*R*R 2:4=R_|_R_|_P");
 }
 
-TEST(CatalogSchema, AMechanismRowTakesAtMost32BytesOnDisk) {
+TEST(CatalogSchema, AMechanismRowStaysWithinTheByteBudgetOnDisk) {
   // 200 000 synthetic rows (k = 2..6, every preset pair, numeric check on
   // all, 1 in 8 with mixed legs) over 500 legs, written and finished as a
   // run is; the file size includes the legs, leg sets and query index.

@@ -1,4 +1,5 @@
 // `pocsynth analyze` end to end: the contract's JSON keys and the human report.
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -125,6 +126,66 @@ TEST(AnalyzeVerify, HumanReportSaysTheEnginesAgree) {
   EXPECT_NE(result.out.find("Numeric check: DOF 3, 3R, regular (full-cycle"), std::string::npos)
       << result.out;
   EXPECT_NE(result.out.find("Engines agree."), std::string::npos) << result.out;
+}
+
+}  // namespace
+}  // namespace pocsynth
+
+namespace pocsynth {
+namespace {
+
+// Issue 13 as a user meets it: the concurrent 6-UPS with its six P driven.
+TEST(AnalyzeActuation, ConcurrentSixUpsLeavesThreeRotationsUncontrolled) {
+  const auto result = testing::RunPocsynth(
+      "analyze --leg U-P-S --legs 6 --platform concurrent --actuated L1.J3,L2.J3,L3.J3,L4.J3,L5.J3,L6.J3");
+  ASSERT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.out.find("Driven L1.J3,L2.J3,L3.J3,L4.J3,L5.J3,L6.J3: invalid: 3 platform DOF "
+                            "uncontrolled with them locked (3R: r || any)"),
+            std::string::npos)
+      << result.out;
+  const auto json = nlohmann::json::parse(
+      testing::RunPocsynth("analyze --json --leg U-P-S --legs 6 --platform concurrent "
+                           "--actuated 3/3/3/3/3/3")
+          .out);
+  const auto& given = json["actuation"]["given"];
+  EXPECT_EQ(given["valid"], false);
+  EXPECT_EQ(given["uncontrolled"], 3);
+  EXPECT_EQ(given["joints"].size(), 6u);
+  EXPECT_EQ(given["uncontrolled_motion"]["label"], "3R");
+}
+
+TEST(AnalyzeActuation, TriceptListsItsSchemesBestFirst) {
+  const auto result = testing::RunPocsynth(
+      "analyze --json " + testing::ShellQuote(std::string(POCSYNTH_TEST_DATA_DIR) +
+                                              "/../../examples/tricept.json"));
+  ASSERT_EQ(result.status, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  const auto& actuation = json["actuation"];
+  EXPECT_EQ(actuation["decided"], true);
+  // 3 DOF on 4 legs: other shapes, some leg without a motor.
+  EXPECT_EQ(actuation["per_leg"], false);
+  ASSERT_GT(actuation["schemes"].size(), 1u);
+  EXPECT_EQ(actuation["schemes"][0].size(), 3u);
+  EXPECT_EQ(actuation["scheme_count"].get<int>() >= static_cast<int>(actuation["schemes"].size()),
+            true);
+  // The three UPS prismatic joints drive it.
+  const auto check = testing::RunPocsynth(
+      "analyze --json --actuated L1.J3,L2.J3,L3.J3 " +
+      testing::ShellQuote(std::string(POCSYNTH_TEST_DATA_DIR) + "/../../examples/tricept.json"));
+  EXPECT_EQ(nlohmann::json::parse(check.out)["actuation"]["given"]["valid"], true);
+}
+
+TEST(AnalyzeActuation, BadDrivenJointsAreOneLineErrorsWithStatusTwo) {
+  for (const std::string& actuated :
+       {"L4.J1", "L1.J9", "L1.J1,L1.J1", "1/1", "x", "L1.J1;L2.J1"}) {
+    const auto result = testing::RunPocsynth("analyze --leg 'R||R||R' --legs 3 --base parallel "
+                                             "--platform parallel --actuated " +
+                                             testing::ShellQuote(actuated));
+    EXPECT_EQ(result.status, 2) << actuated;
+    EXPECT_TRUE(result.out.empty()) << actuated;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_NE(result.err.find("--actuated"), std::string::npos) << result.err;
+  }
 }
 
 }  // namespace

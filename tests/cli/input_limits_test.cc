@@ -21,9 +21,12 @@ namespace fs = std::filesystem;
 using testing::RunPocsynth;
 using testing::ShellQuote;
 
-/// Peak memory of any refusal: a few MiB for the program itself; reading a
-/// 100 MB file whole, or a quadratic parse, would pass it by far.
-constexpr long kMaxPeakKibibytes = 64 * 1024;
+/// Peak memory of any refusal above the program's own start-up footprint
+/// (`pocsynth --version`: 6 MiB in release, several tens of MiB under
+/// AddressSanitizer, whose shadow memory and instrumented globals grow with
+/// the binary); reading a 100 MB file whole, or a quadratic parse, would
+/// pass it by far.
+constexpr long kMaxExtraPeakKibibytes = 64 * 1024;
 
 struct LimitCase {
   std::string name;
@@ -103,12 +106,21 @@ long ChildrenPeakKibibytes() {
   return usage.ru_maxrss;
 }
 
+/// The largest child so far is the footprint of a run that does nothing:
+/// call before the case's run, whose peak then counts only if it is larger.
+long StartUpKibibytes() {
+  const auto result = RunPocsynth("--version");
+  EXPECT_EQ(result.status, 0) << result.err;
+  return ChildrenPeakKibibytes();
+}
+
 TEST_P(InputLimitsTest, RefusedWithOneLineAndExitTwo) {
   const LimitCase& c = GetParam();
   const std::string path = (fs::temp_directory_path() /
                             ("pocsynth_limits_" + std::to_string(::getpid()) + "_" + c.name + ".json"))
                                .string();
   if (!c.file_text.empty()) std::ofstream(path, std::ios::binary) << c.file_text;
+  const long start_up = StartUpKibibytes();
   const auto result = RunPocsynth(Replace(c.args, ShellQuote(path)));
   fs::remove(path);
   EXPECT_EQ(result.status, 2) << result.err;
@@ -118,7 +130,7 @@ TEST_P(InputLimitsTest, RefusedWithOneLineAndExitTwo) {
     EXPECT_NE(result.err.find(Replace(phrase, path)), std::string::npos)
         << "'" << phrase << "' not in: " << result.err.substr(0, 400);
   }
-  EXPECT_LT(ChildrenPeakKibibytes(), kMaxPeakKibibytes);
+  EXPECT_LT(ChildrenPeakKibibytes(), start_up + kMaxExtraPeakKibibytes);
 }
 
 INSTANTIATE_TEST_SUITE_P(Limits, InputLimitsTest, ::testing::ValuesIn(Cases()),
@@ -130,13 +142,14 @@ TEST(InputLimits, HundredMegabyteFileIsRefusedBySizeBeforeReading) {
           .string();
   { std::ofstream(path) << R"({"legs":[{"chain":"R"}],"name":")"; }
   fs::resize_file(path, 100u << 20);  // sparse: no 100 MB written to disk
+  const long start_up = StartUpKibibytes();
   const auto result = RunPocsynth("analyze " + ShellQuote(path));
   fs::remove(path);
   EXPECT_EQ(result.status, 2);
   EXPECT_NE(result.err.find(path + ": 104857600 bytes; a mechanism file has at most 1048576"),
             std::string::npos)
       << result.err;
-  EXPECT_LT(ChildrenPeakKibibytes(), kMaxPeakKibibytes);
+  EXPECT_LT(ChildrenPeakKibibytes(), start_up + kMaxExtraPeakKibibytes);
 }
 
 TEST(InputLimits, ManyClausesInALargeFileTakeLinearTime) {

@@ -159,6 +159,58 @@ TEST_F(QueryFiltersTest, PureKeepsDisplacementSubgroupsOnly) {
   }
 }
 
+// Issue 13: `--actuated base` lists only rows whose best scheme drives the
+// first joint of every leg; the stored best scheme is a valid one that
+// `analyze --actuated` confirms.
+TEST_F(QueryFiltersTest, ActuatedBaseKeepsRowsWithMotorsOnTheBase) {
+  const auto base = Query("--actuated base --poc 3T --legs 3");
+  ASSERT_GT(base.size(), 20u);
+  for (const auto& row : base) {
+    ASSERT_EQ(row["actuation"]["status"], "decided") << row["notation"];
+    EXPECT_EQ(row["actuation"]["best"], "1/1/1") << row["notation"];
+    EXPECT_TRUE(row["actuation"]["base_mounted"].get<bool>());
+  }
+  // Every default 3T 3-leg row with such a best scheme is listed, and some
+  // default rows have their best motors elsewhere.
+  std::size_t expected = 0, elsewhere = 0;
+  for (const auto& row : Query("--poc 3T --legs 3")) {
+    const auto& a = row["actuation"];
+    if (a["status"] == "decided" && a.value("schemes", 0) > 0) {
+      (a["best"] == "1/1/1" ? expected : elsewhere) += 1;
+    }
+  }
+  EXPECT_EQ(base.size(), expected);
+  EXPECT_GT(elsewhere, 0u);
+  // `any` keeps every row with a valid scheme.
+  for (const auto& row : Query("--actuated any --limit 200")) {
+    EXPECT_GT(row["actuation"]["schemes"].get<int>(), 0) << row["notation"];
+  }
+}
+
+TEST_F(QueryFiltersTest, StoredBestSchemesAreValidWhenAnalysedAgain) {
+  std::mt19937 random(20261217);
+  std::vector<nlohmann::json> actuated;
+  for (const auto& row : *all_) {
+    if (row["actuation"]["status"] == "decided" && row["actuation"].value("schemes", 0) > 0) {
+      actuated.push_back(row);
+    }
+  }
+  ASSERT_GT(actuated.size(), 100u);
+  std::uniform_int_distribution<std::size_t> pick(0, actuated.size() - 1);
+  for (int n = 0; n < 10; ++n) {
+    const auto& row = actuated[pick(random)];
+    const std::string best = row["actuation"]["best"];
+    const auto result = RunPocsynth("analyze --json --db " + ShellQuote(Db()) + " --id " +
+                                    std::to_string(row["id"].get<std::int64_t>()) +
+                                    " --actuated " + ShellQuote(best));
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto analysed = nlohmann::json::parse(result.out);
+    EXPECT_TRUE(analysed["actuation"]["given"]["valid"].get<bool>()) << row["notation"] << " " << best;
+    EXPECT_EQ(analysed["actuation"]["scheme_count"], row["actuation"]["schemes"]) << row["notation"];
+    EXPECT_EQ(analysed["actuation"]["best"], best) << row["notation"];
+  }
+}
+
 TEST_F(QueryFiltersTest, EachFilterHoldsAndRemovesSomething) {
   struct Case {
     std::string args;
@@ -361,7 +413,8 @@ TEST_F(QueryFiltersTest, QueryAndAnalyzeUseTheSameVerdictWords) {
 
 TEST_F(QueryFiltersTest, BadFilterValuesAreOneLineErrors) {
   for (const std::string args :
-       {"--leg-type RXP", "--base round", "--group-by legs", "--max-joints -1"}) {
+       {"--leg-type RXP", "--base round", "--group-by legs", "--max-joints -1",
+        "--actuated top"}) {
     const auto result = RunPocsynth("query --db " + ShellQuote(Db()) + " " + args);
     EXPECT_EQ(result.status, 2) << args;
     EXPECT_TRUE(result.out.empty()) << args;

@@ -15,7 +15,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/actuation.h"
 #include "engine/mechanism_geometry.h"
+#include "engine/mobility.h"
 #include "engine/mechanism_json.h"
 
 #ifdef POCSYNTH_HAVE_MUJOCO
@@ -74,7 +76,37 @@ TEST_P(MjcfReference, OneBodyAndJointPerJointAndOneWeldPerExtraLeg) {
   EXPECT_EQ(Count(xml, "type=\"hinge\"") + Count(xml, "type=\"slide\""), m.total_joints());
   EXPECT_EQ(Count(xml, "<weld "), m.leg_count() - 1);
   EXPECT_EQ(Count(xml, "<body name=\"platform\""), 1);
-  EXPECT_NE(xml.find("ACTUATION HOOK"), std::string::npos);
+  // No scheme given: no actuator, and the file says so.
+  EXPECT_EQ(Count(xml, "<motor "), 0);
+  EXPECT_NE(xml.find("No actuators"), std::string::npos);
+}
+
+TEST_P(MjcfReference, MotorsDriveTheBestActuationScheme) {
+  const engine::Mechanism m(engine::ParseMechanismJson(GetParam().json, GetParam().name));
+  const engine::Realisation generic = engine::RealiseGeometry(m, engine::kDefaultPocSeed);
+  const engine::PocResult poc = engine::AnalyzePoc(m, generic, false);
+  const engine::ActuationSchemes schemes = engine::ActuationAnalysis(m, generic, poc).Schemes(1);
+  if (schemes.schemes.empty()) GTEST_SKIP() << "no valid actuation scheme";
+  MjcfOptions options;
+  options.actuated = schemes.schemes.front();
+  const std::string xml = MjcfModel(m, engine::DisplayRealisation(m), options);
+  // One motor per platform DOF, each on a joint of the model.
+  EXPECT_EQ(Count(xml, "<motor "), poc.t + poc.r);
+  for (const engine::JointRef& ref : options.actuated) {
+    EXPECT_NE(xml.find("joint=\"" + ref.ToString()), std::string::npos) << ref.ToString();
+  }
+#ifdef POCSYNTH_HAVE_MUJOCO
+  const std::string path = ::testing::TempDir() + "pocsynth_mjcf_motors_" +
+                           std::to_string(::getpid()) + "_" +
+                           std::to_string(std::hash<std::string>{}(GetParam().name)) + ".xml";
+  std::ofstream(path) << xml;
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  std::remove(path.c_str());
+  ASSERT_NE(model, nullptr) << error;
+  EXPECT_EQ(model->nu, poc.t + poc.r);
+  mj_deleteModel(model);
+#endif
 }
 
 TEST_P(MjcfReference, MujocoMobilityIsThePublishedDof) {

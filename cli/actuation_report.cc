@@ -1,0 +1,114 @@
+// Formatting of the actuation analysis; no analysis happens here.
+#include "cli/actuation_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "cli/analysis_report.h"
+
+namespace pocsynth::cli {
+
+namespace {
+
+std::string SchemeLine(const engine::DrivenJoints& joints, int legs) {
+  const bool base = std::all_of(joints.begin(), joints.end(),
+                                [](const engine::JointRef& ref) { return ref.joint == 0; });
+  return fmt::format("  {}  ({}{})\n", engine::DrivenJointsText(joints),
+                     engine::CompactScheme(joints, legs), base ? ", motors on the base" : "");
+}
+
+std::string VerdictText(const engine::ActuationVerdict& verdict,
+                        const engine::ActuationSchemes& schemes) {
+  const std::string joints = engine::DrivenJointsText(verdict.joints);
+  const int given = static_cast<int>(verdict.joints.size());
+  if (!verdict.clear) {
+    return fmt::format("Driven {}: not decided ({})\n", joints,
+                       schemes.decided ? "a rank decision was unclear at this realisation"
+                                       : schemes.reason);
+  }
+  const int platform_dof = schemes.dof;
+  if (verdict.valid) {
+    return fmt::format("Driven {}: valid{}: with them locked the platform cannot move\n", joints,
+                       verdict.redundant ? fmt::format(", redundant ({} motors for {} DOF)", given,
+                                                       platform_dof)
+                                         : "");
+  }
+  return fmt::format(
+      "Driven {}: invalid: {} platform DOF uncontrolled with them locked ({}: {})\n", joints,
+      verdict.uncontrolled, engine::MotionLabel(verdict.uncontrolled_t, verdict.uncontrolled_r),
+      MotionDirectionsText(verdict.uncontrolled_t, verdict.uncontrolled_r, verdict.translations,
+                           verdict.rotations));
+}
+
+nlohmann::json VerdictJson(const engine::ActuationVerdict& verdict) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const engine::JointRef& ref : verdict.joints) joints.push_back(ref.ToString());
+  nlohmann::json out = {{"joints", joints},
+                        {"decided", verdict.clear},
+                        {"valid", verdict.valid},
+                        {"redundant", verdict.redundant},
+                        {"uncontrolled", verdict.uncontrolled}};
+  if (verdict.uncontrolled > 0) {
+    out["uncontrolled_motion"] = {
+        {"label", engine::MotionLabel(verdict.uncontrolled_t, verdict.uncontrolled_r)},
+        {"t", verdict.uncontrolled_t},
+        {"r", verdict.uncontrolled_r},
+        {"translations", verdict.translations.refs},
+        {"rotations", verdict.rotations.refs}};
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string ActuationText(const engine::Mechanism& mechanism, const engine::ActuationSchemes& schemes,
+                          const std::optional<engine::ActuationVerdict>& given) {
+  std::string text;
+  const int legs = mechanism.leg_count();
+  if (!schemes.decided) {
+    text += fmt::format("Actuation: not decided ({})\n", schemes.reason);
+  } else if (schemes.count == 0) {
+    text += "Actuation: no valid scheme (no set of motors, one per platform DOF, stops the "
+            "platform)\n";
+  } else {
+    text += fmt::format("Actuation: {} valid scheme{} ({}), best first:\n", schemes.count,
+                        schemes.count == 1 ? "" : "s",
+                        schemes.per_leg ? "one driven joint per leg"
+                                        : "other shapes: no scheme of one joint per leg");
+    const int shown = std::min<int>(kListedSchemesText, static_cast<int>(schemes.schemes.size()));
+    for (int i = 0; i < shown; ++i) text += SchemeLine(schemes.schemes[i], legs);
+    if (schemes.count > shown) {
+      text += fmt::format("  ... {} more (analyze --json lists up to {})\n", schemes.count - shown,
+                          kListedSchemesJson);
+    }
+  }
+  if (given) {
+    text += VerdictText(*given, schemes);
+  }
+  return text;
+}
+
+nlohmann::json ActuationJson(const engine::Mechanism& mechanism,
+                             const engine::ActuationSchemes& schemes,
+                             const std::optional<engine::ActuationVerdict>& given) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const engine::DrivenJoints& scheme : schemes.schemes) {
+    nlohmann::json joints = nlohmann::json::array();
+    for (const engine::JointRef& ref : scheme) joints.push_back(ref.ToString());
+    list.push_back(joints);
+  }
+  nlohmann::json out = {{"decided", schemes.decided},
+                        {"schemes", list},
+                        {"scheme_count", schemes.count},
+                        {"per_leg", schemes.per_leg},
+                        {"base_mounted", schemes.base_mounted}};
+  if (!schemes.schemes.empty()) {
+    out["best"] = engine::CompactScheme(schemes.schemes.front(), mechanism.leg_count());
+  }
+  if (!schemes.decided) out["reason"] = schemes.reason;
+  if (given) out["given"] = VerdictJson(*given);
+  return out;
+}
+
+}  // namespace pocsynth::cli
