@@ -269,7 +269,6 @@ void CatalogueReader::Impl::Decode(const Statement& row, CatalogueEntry& entry) 
   const std::int64_t leg_ref = row.ColumnInt64(1);
   const int k = UnpackMechanismCode(row.ColumnInt64(2), mechanism);
   UnpackMotionCode(row.ColumnInt64(3), mechanism);
-  UnpackActuationCode(row.ColumnOptionalInt64(4), mechanism);
   if (leg_ref > 0) {
     mechanism.legs.assign(k, leg_ref);
   } else {
@@ -279,6 +278,8 @@ void CatalogueReader::Impl::Decode(const Statement& row, CatalogueEntry& entry) 
                               mechanism.id, k, -leg_ref, mechanism.legs.size()));
     }
   }
+  // After the legs: the layout's field widths depend on the leg count.
+  UnpackActuationCode(row.ColumnOptionalInt64(4), mechanism);
   // Assigned in place: the strings of the previous entry are reused.
   entry.legs.resize(mechanism.legs.size());
   for (std::size_t i = 0; i < mechanism.legs.size(); ++i) {

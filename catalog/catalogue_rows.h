@@ -12,8 +12,8 @@
 namespace pocsynth::catalog {
 
 /// Largest number of legs of a catalogued mechanism, and of joints per leg.
-inline constexpr int kMaxLegs = 6;
-inline constexpr int kMaxLegJoints = 6;
+using engine::kMaxLegs;
+using engine::kMaxLegJoints;
 /// Largest DOF the packed row holds (5 bits). Non-degenerate legs give at
 /// most 6; sum f - sum xi stays below 32 for any 6 legs of 6 joints.
 inline constexpr int kMaxDof = 31;
@@ -192,7 +192,8 @@ struct Filter {
   bool pure_only = false;
   /// Only rows with a valid actuation scheme ...
   bool actuated_any = false;
-  /// ... whose best drives the first joint of every leg (motors on the base).
+  /// ... whose best drives first joints only (motors on the base; a leg may
+  /// have none where the DOF is below the leg count).
   bool actuated_base = false;
   /// Only rows free of degenerate geometry (engine::FindDegenerateGeometry,
   /// computed from the stored legs and presets while reading: no column

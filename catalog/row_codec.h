@@ -78,7 +78,8 @@ inline constexpr std::int64_t kBeyondFirstPositions = 0666666;
 /// mechanisms.actuation of `row`; nullopt (NULL) when not checked. Throws
 /// Error when the best scheme names a joint beyond the row's legs.
 std::optional<std::int64_t> PackActuationCode(const MechanismRow& row);
-/// Unpacks mechanisms.actuation (nullopt = NULL) into row.actuation.
+/// Unpacks mechanisms.actuation (nullopt = NULL) into row.actuation; row.legs
+/// must be set (the field widths depend on the leg count).
 void UnpackActuationCode(std::optional<std::int64_t> actuation, MechanismRow& row);
 
 /// mechanisms.poc_key: the indexed low bits (t, r, joints, k), whose integer

@@ -68,6 +68,8 @@ std::string ActuationText(const engine::Mechanism& mechanism, const engine::Actu
   const int legs = mechanism.leg_count();
   if (!schemes.decided) {
     text += fmt::format("Actuation: not decided ({})\n", schemes.reason);
+  } else if (schemes.dof == 0) {
+    text += "Actuation: nothing to drive (the platform does not move)\n";
   } else if (schemes.count == 0) {
     text += "Actuation: no valid scheme (no set of motors, one per platform DOF, stops the "
             "platform)\n";
@@ -99,6 +101,7 @@ nlohmann::json ActuationJson(const engine::Mechanism& mechanism,
     list.push_back(joints);
   }
   nlohmann::json out = {{"decided", schemes.decided},
+                        {"platform_dof", schemes.dof},
                         {"schemes", list},
                         {"scheme_count", schemes.count},
                         {"per_leg", schemes.per_leg},

@@ -6,6 +6,7 @@
 #include "cli/geometry_json.h"
 #include "engine/mechanism_geometry.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <iostream>
@@ -97,10 +98,12 @@ engine::MechanismSpec SpecFromOptions(const AnalyzeOptions& options,
 struct Reproduction {
   bool poc = false;      // dof, t, r, loops, overconstraints
   bool numeric = true;   // the numeric fields, where stored and run here
+  bool actuation = true;  // the scheme count and the best scheme, where stored
 };
 
 Reproduction Compare(const catalog::CatalogueEntry& row, const engine::PocResult& poc,
-                     const engine::NumericResult* numeric) {
+                     const engine::NumericResult* numeric,
+                     const engine::ActuationSchemes& schemes) {
   const catalog::MechanismRow& m = row.mechanism;
   std::vector<int> loops;
   for (const auto& loop : poc.loops) loops.push_back(loop.xi());
@@ -113,6 +116,13 @@ Reproduction Compare(const catalog::CatalogueEntry& row, const engine::PocResult
                   m.numeric->r == numeric->r && m.numeric->full_cycle == numeric->full_cycle &&
                   m.numeric->agrees == engine::EnginesAgree(poc, *numeric) &&
                   static_cast<int>(m.numeric->status) == static_cast<int>(numeric->status);
+  }
+  if (m.actuation) {
+    const std::uint64_t best = schemes.schemes.empty() ? 0 : engine::PackScheme(schemes.schemes.front());
+    out.actuation = m.actuation->decided == schemes.decided &&
+                    (!schemes.decided ||
+                     (m.actuation->schemes == std::min(schemes.count, catalog::kMaxStoredSchemes) &&
+                      m.actuation->best == best));
   }
   return out;
 }
@@ -139,7 +149,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
   const engine::NumericResult* verified = numeric ? &*numeric : nullptr;
   const engine::DegenerateGeometry degenerate = engine::FindDegenerateGeometry(mechanism);
   std::optional<Reproduction> reproduced;
-  if (row) reproduced = Compare(*row, poc, verified);
+  if (row) reproduced = Compare(*row, poc, verified, schemes);
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["degenerate"] = DegenerateJson(degenerate);
@@ -149,7 +159,8 @@ int RunAnalyze(const AnalyzeOptions& options) {
       out["catalogue"] = {{"db", options.db},
                           {"id", row->mechanism.id},
                           {"notation", row->display_notation},
-                          {"reproduced", reproduced->poc && reproduced->numeric}};
+                          {"reproduced",
+                           reproduced->poc && reproduced->numeric && reproduced->actuation}};
     }
     std::cout << out.dump(2) << "\n";
     return 0;
@@ -160,10 +171,11 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (row) {
     text += fmt::format("Catalogue {} row {}: {}; stored result {}\n", options.db,
                         row->mechanism.id, row->display_notation,
-                        reproduced->poc && reproduced->numeric
-                            ? "reproduced"
-                            : (reproduced->poc ? "NOT reproduced (numeric check differs)"
-                                               : "NOT reproduced (POC result differs)"));
+                        !reproduced->poc       ? "NOT reproduced (POC result differs)"
+                        : !reproduced->numeric ? "NOT reproduced (numeric check differs)"
+                        : !reproduced->actuation
+                            ? "NOT reproduced (actuation schemes differ)"
+                            : "reproduced");
   }
   std::cout << text;
   return 0;

@@ -5,7 +5,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "catalog/row_codec.h"
+#include "engine/actuation.h"
+
 namespace pocsynth::cli {
+
+// The catalogue's base-mounted test (SQL) and the engine's read the same
+// first joints of the packed scheme.
+static_assert(engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask) &&
+              !engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask << 1));
 
 static_assert(static_cast<int>(catalog::MobilityClass::kRegular) ==
                   static_cast<int>(engine::MobilityClass::kRegular) &&

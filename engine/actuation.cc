@@ -47,10 +47,10 @@ int RankOf(const SmallMatrix& m, bool& clear) {
 
 // A square K_S (as many driven joints as kernel directions, no internal
 // motion: the usual scheme) with |det| above this has full rank without an
-// SVD: |det| = product of its singular values <= s_min s_max^(d-1), and s_max
-// <= sqrt(d) for rows of an orthonormal basis, so s_min > 1e-4 / 6^2.5 >
-// 1e-6 for d <= 6, far above kRankTolerance, and the rank decision is clear.
-// Below it the SVD decides.
+// SVD: |det| = product of its singular values <= s_min s_max^(d-1), and
+// s_max <= 1 (K_S is a row selection of a matrix with orthonormal columns),
+// so s_min >= |det| > 1e-4, far above kRankTolerance, and the rank decision
+// is clear. Below it the SVD decides.
 constexpr double kFullRankDeterminant = 1e-4;
 
 std::string_view Trim(std::string_view s) {

@@ -14,6 +14,7 @@
 #include "engine/direction_names.h"
 #include "engine/finite_mobility.h"
 #include "engine/geometric_realisation.h"
+#include "engine/loop_kinematics.h"
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
 #include "engine/topology.h"
@@ -23,8 +24,10 @@ namespace pocsynth::engine {
 /// Driven joints, sorted by leg then joint.
 using DrivenJoints = std::vector<JointRef>;
 
-/// At most 36 joints (6 legs of 6): the actuation's matrices stay on the stack.
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 36, 36>;
+/// At most kMaxMechanismJoints joints: the actuation's matrices stay on the
+/// stack.
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMechanismJoints,
+                                  kMaxMechanismJoints>;
 
 /// Reads "L1.J1,L2.J1,L3.J1" (joint references as the POC output prints
 /// them) or the compact form "1/1/1" (per leg, base to platform, the driven

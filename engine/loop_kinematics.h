@@ -15,8 +15,8 @@ namespace pocsynth::engine {
 using Twist = Eigen::Matrix<double, 6, 1>;
 // At most 6 legs of at most 6 joints (Mechanism enforces both), so every
 // matrix has a small fixed upper size and lives on the stack.
-inline constexpr int kMaxMechanismJoints = 36;
-inline constexpr int kMaxClosureRows = 30;
+inline constexpr int kMaxMechanismJoints = kMaxLegs * kMaxLegJoints;
+inline constexpr int kMaxClosureRows = 6 * (kMaxLegs - 1);
 using LegTwists = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
 using ClosureMatrix = Eigen::Matrix<double,
                                     Eigen::Dynamic,

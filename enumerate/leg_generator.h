@@ -14,7 +14,7 @@
 namespace pocsynth::enumerate {
 
 /// Largest joint count the engine accepts for one leg.
-inline constexpr int kMaxLegJoints = 6;
+using engine::kMaxLegJoints;
 
 /// One generated leg.
 struct GeneratedLeg {

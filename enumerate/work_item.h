@@ -9,7 +9,7 @@
 
 namespace pocsynth::enumerate {
 
-inline constexpr int kMaxLegs = 6;
+using engine::kMaxLegs;
 
 struct WorkItem {
   /// Position in the job's deterministic sequence (resume and shard key).

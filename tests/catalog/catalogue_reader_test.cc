@@ -194,6 +194,41 @@ TEST_F(CatalogueReaderTest, MotionQueryUsesTheIndexAndTestsLegsOnIt) {
   EXPECT_EQ(text.find("TEMP B-TREE"), std::string::npos) << text;
 }
 
+// Every field written comes back, the actuation of rows of every leg count
+// included (its field widths depend on k), by a listing, by id, and for a
+// first row that has an actuation.
+TEST(CatalogueReader, RowsOfMixedLegCountsRoundTrip) {
+  CatalogueWriter writer(":memory:", {});
+  testing::SyntheticRows rows(testing::AddSyntheticLegs(writer, 50), 99);
+  std::vector<MechanismRow> written;
+  while (written.size() < 2000) {
+    MechanismRow row = rows.Next();
+    if (written.empty() && !row.actuation) continue;  // the first row has one
+    row.id = writer.AddMechanism(row);
+    written.push_back(std::move(row));
+  }
+  writer.CommitBatch(2000);
+  CatalogueReader reader(writer.database());
+  Filter all;
+  all.order = Order::kId;
+  std::size_t i = 0;
+  int actuated = 0;
+  reader.ForEach(all, [&](const CatalogueEntry& entry) {
+    ASSERT_LT(i, written.size());
+    MechanismRow expected = written[i++];
+    expected.joints = entry.mechanism.joints;  // computed by the writer
+    EXPECT_EQ(entry.mechanism, expected) << "row " << expected.id;
+    actuated += entry.mechanism.actuation.has_value();
+  });
+  EXPECT_EQ(i, written.size());
+  EXPECT_GT(actuated, 1000);
+  for (const std::size_t at : {std::size_t{0}, std::size_t{7}, std::size_t{1999}}) {
+    const auto entry = reader.Entry(written[at].id);
+    ASSERT_TRUE(entry);
+    EXPECT_EQ(entry->mechanism.actuation, written[at].actuation) << "id " << written[at].id;
+  }
+}
+
 TEST(CatalogueReader, RefusesANonCatalogue) {
   Database db(":memory:");
   db.Execute("CREATE TABLE x (y)");

@@ -163,7 +163,9 @@ TEST(AnalyzeActuation, TriceptListsItsSchemesBestFirst) {
   const auto& actuation = json["actuation"];
   EXPECT_EQ(actuation["decided"], true);
   // 3 DOF on 4 legs: other shapes, some leg without a motor.
+  EXPECT_EQ(actuation["platform_dof"], 3);
   EXPECT_EQ(actuation["per_leg"], false);
+  for (const auto& scheme : actuation["schemes"]) EXPECT_EQ(scheme.size(), 3u);
   ASSERT_GT(actuation["schemes"].size(), 1u);
   EXPECT_EQ(actuation["schemes"][0].size(), 3u);
   EXPECT_EQ(actuation["scheme_count"].get<int>() >= static_cast<int>(actuation["schemes"].size()),
