@@ -89,6 +89,13 @@ static_assert(actuation_bits::kBest == 2 && actuation_bits::kMaskForm == 1 &&
               actuation_bits::kFirstJointsMask == 1090785345 &&
               actuation_bits::kBeyondFirstPositions == 224694);
 
+// The SQL of this file writes mechanisms.code's fields as literal shifts
+// (readable next to schema/catalogue.sql's views); they are row_codec.h's.
+static_assert(code_bits::kLegCount == 0 && code_bits::kR == 9 && code_bits::kT == 11 &&
+              code_bits::kDof == 13 && code_bits::kBase == 18 && code_bits::kPlatform == 21 &&
+              code_bits::kChecked == 26 && code_bits::kFullCycle == 29 &&
+              code_bits::kAgrees == 30 && code_bits::kXi == 31);
+
 QuerySql BuildQuery(const Filter& filter) {
   QuerySql query;
   std::vector<std::string> terms;

@@ -15,6 +15,22 @@ namespace pocsynth::cli {
 static_assert(engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask) &&
               !engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask << 1));
 
+// The catalogue's status enums mirror the engine's value for value (and the
+// poc_statuses / numeric_statuses tables): the casts below rely on it.
+static_assert(static_cast<int>(catalog::PocStatus::kDecided) ==
+                  static_cast<int>(engine::PocStatus::kDecided) &&
+              static_cast<int>(catalog::PocStatus::kDegenerateLeg) ==
+                  static_cast<int>(engine::PocStatus::kDegenerateLeg) &&
+              static_cast<int>(catalog::PocStatus::kUndecidedGeometry) ==
+                  static_cast<int>(engine::PocStatus::kUndecidedGeometry));
+static_assert(static_cast<int>(catalog::NumericStatus::kOk) ==
+                  static_cast<int>(engine::NumericStatus::kOk) &&
+              static_cast<int>(catalog::NumericStatus::kAmbiguousRank) ==
+                  static_cast<int>(engine::NumericStatus::kAmbiguousRank) &&
+              static_cast<int>(catalog::NumericStatus::kNoGeometry) ==
+                  static_cast<int>(engine::NumericStatus::kNoGeometry) &&
+              static_cast<int>(catalog::NumericStatus::kWalkFailed) ==
+                  static_cast<int>(engine::NumericStatus::kWalkFailed));
 static_assert(static_cast<int>(catalog::MobilityClass::kRegular) ==
                   static_cast<int>(engine::MobilityClass::kRegular) &&
               static_cast<int>(catalog::MobilityClass::kShaky) ==

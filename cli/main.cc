@@ -26,9 +26,13 @@ using namespace pocsynth;
 
 // Every --help names each option's default (CLI11 prints the captured value)
 // and ends with one example.
-void Example(CLI::App* app, const std::string& example) {
-  app->footer("Example:\n  " + example);
+void Examples(CLI::App* app, const std::vector<std::string>& examples) {
+  std::string footer = examples.size() == 1 ? "Example:" : "Examples:";
+  for (const std::string& example : examples) footer += "\n  " + example;
+  app->footer(footer);
 }
+
+void Example(CLI::App* app, const std::string& example) { Examples(app, {example}); }
 
 }  // namespace
 
@@ -67,8 +71,9 @@ int main(int argc, char** argv) {
                           "driven joints to check: L1.J3,L2.J3,L3.J3 or the compact form 3/3/3 "
                           "(per leg the driven joint positions, '-' for none); valid when, "
                           "with them locked, the platform cannot move");
-  Example(analyze_cmd, "pocsynth analyze --leg \"R||R||R||P\" --legs 3 --base coplanar --platform coplanar");
-  Example(analyze_cmd, "pocsynth analyze --leg U-P-S --legs 6 --actuated 3/3/3/3/3/3");
+  Examples(analyze_cmd,
+           {"pocsynth analyze --leg \"R||R||R||P\" --legs 3 --base coplanar --platform coplanar",
+            "pocsynth analyze --leg U-P-S --legs 6 --actuated 3/3/3/3/3/3"});
 
   cli::EnumerateOptions enumerate;
   CLI::App* enumerate_cmd =
@@ -127,7 +132,9 @@ int main(int argc, char** argv) {
   query_cmd->add_flag("--csv", query.csv,
                       "print CSV (with --all, deterministic: a digest of the catalogue)")
       ->excludes(json_flag);
-  Example(query_cmd, "pocsynth query --db catalogue.db --poc 1T2R --legs 3 --max-prismatic 1 --limit 10");
+  Examples(query_cmd,
+           {"pocsynth query --db catalogue.db --poc 1T2R --legs 3 --max-prismatic 1 --limit 10",
+            "pocsynth query --db catalogue.db --actuated base --poc 3T --legs 3 --limit 5"});
 
   std::string merge_out;
   std::vector<std::string> merge_shards;

@@ -29,7 +29,8 @@ TEST(ProgramHabits, EveryHelpShowsDefaultsAndAnExample) {
   for (const std::string command : {"", "analyze", "enumerate", "query", "merge", "bench"}) {
     const auto result = RunPocsynth(command + " --help");
     EXPECT_EQ(result.status, 0) << command;
-    EXPECT_NE(result.out.find("Example:\n  pocsynth "), std::string::npos) << command << result.out;
+    EXPECT_TRUE(std::regex_search(result.out, std::regex("Examples?:\n  pocsynth ")))
+        << command << result.out;
   }
   const auto enumerate = RunPocsynth("enumerate --help").out;
   EXPECT_NE(enumerate.find("catalogue.db"), std::string::npos) << enumerate;  // --db default
