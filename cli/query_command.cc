@@ -271,6 +271,10 @@ int RunTypes(catalog::CatalogueReader& reader, const catalog::Filter& filter,
 
 }  // namespace
 
+std::string RowNumericText(const catalog::MechanismRow& m) { return NumericText(m); }
+
+std::string RowActuationText(const catalog::MechanismRow& m) { return ActuationText(m); }
+
 int RunQuery(const QueryOptions& options) {
   if (!std::filesystem::exists(options.db)) {
     throw Error(fmt::format("query: {}: no such catalogue", options.db));

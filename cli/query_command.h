@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "catalog/catalogue_rows.h"
+
 namespace pocsynth::cli {
 
 struct QueryOptions {
@@ -30,6 +32,14 @@ struct QueryOptions {
   bool json = false;
   bool csv = false;
 };
+
+/// A stored row's numeric check as `query` prints it: "numeric DOF 3 3T,
+/// engines agree", "not compared: ...", "not verified".
+std::string RowNumericText(const catalog::MechanismRow& m);
+/// A stored row's actuation as `query` prints it: "motors 1/1/1 (64
+/// schemes)", "no valid motors", "actuation undecided", "actuation not
+/// checked".
+std::string RowActuationText(const catalog::MechanismRow& m);
 
 /// Prints the matching mechanisms on stdout. Throws pocsynth::Error.
 int RunQuery(const QueryOptions& options);

@@ -11,6 +11,7 @@
 
 #include "catalog/catalogue_reader.h"
 #include "cli/draw_command.h"
+#include "cli/query_command.h"
 #include "cli/enumerate_command.h"
 #include "cli/mechanism_input.h"
 #include "draw/html_report.h"
@@ -80,15 +81,12 @@ int RunReport(const ReportOptions& options) {
     row.results.push_back(fmt::format("DOF {}, POC {}, loops xi {}, overconstraints {}", m.dof,
                                       entry.label, fmt::join(m.loop_xi, " "),
                                       m.overconstraints()));
-    if (m.numeric) {
-      row.results.push_back(fmt::format(
-          "numeric check: DOF {}, {}, {}, {}", m.numeric->dof,
-          engine::MotionLabel(m.numeric->t, m.numeric->r),
-          m.numeric->full_cycle ? "full-cycle" : "not full-cycle",
-          m.numeric->agrees ? "engines agree" : "engines DISAGREE"));
-    } else {
-      row.results.push_back("numeric check: not run");
-    }
+    // The words `query` prints (README glossary).
+    row.results.push_back(
+        m.numeric ? fmt::format("{}, {}", RowNumericText(m),
+                                m.numeric->full_cycle ? "full-cycle" : "not full-cycle")
+                  : std::string("numeric check: not run"));
+    row.results.push_back(RowActuationText(m));
     row.command = AnalyzeCommand(entry);
     rows.push_back(std::move(row));
   }
