@@ -18,6 +18,7 @@
 
 #include "catalog/catalogue_reader.h"
 #include "catalog/catalogue_writer.h"
+#include "catalog/motion_label.h"
 #include "catalog/sqlite_error.h"
 #include "cli/catalogue_sink.h"
 #include "cli/leg_table.h"
@@ -101,21 +102,6 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {index, count};
 }
 
-std::pair<int, int> ParseMotionLabel(const std::string& text) {
-  static const std::regex kLabel("^(?:([0-3])[tT])?(?:([0-3])[rR])?$");
-  std::smatch match;
-  if (text != "0" && (text.empty() || !std::regex_match(text, match, kLabel))) {
-    throw Error(fmt::format("'{}' is not a motion label (e.g. 3T, 3R, 1T2R, 3T1R, 0)", text));
-  }
-  if (text == "0") return {0, 0};
-  const int t = match[1].matched ? std::stoi(match[1]) : 0;
-  const int r = match[2].matched ? std::stoi(match[2]) : 0;
-  if (t == 0 && r == 0) {
-    throw Error(fmt::format("'{}' is not a motion label (write 0 for an immobile platform)", text));
-  }
-  return {t, r};
-}
-
 namespace {
 
 int Enumerate(const EnumerateOptions& options) {
@@ -131,7 +117,14 @@ int Enumerate(const EnumerateOptions& options) {
                             options.threads));
   }
   std::optional<std::pair<int, int>> target;
-  if (!options.target.empty()) target = ParseMotionLabel(options.target);
+  if (!options.target.empty()) {
+    try {
+      const catalog::MotionType motion = catalog::ParseMotionLabel(options.target);
+      target = std::pair(motion.t, motion.r);
+    } catch (const Error& e) {
+      throw Error(fmt::format("enumerate: --target: {}", e.what()));
+    }
+  }
   std::optional<std::pair<int, int>> shard;
   if (!options.shard.empty()) shard = ParseShard(options.shard);
   const int threads = options.threads > 0

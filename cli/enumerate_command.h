@@ -35,7 +35,5 @@ int RunEnumerate(const EnumerateOptions& options);
 std::pair<int, int> ParseLegRange(const std::string& text);
 /// Parses "i/N" (0 <= i < N). Throws Error.
 std::pair<int, int> ParseShard(const std::string& text);
-/// Parses "1T2R", "3T", "3R", "0" into (t, r). Throws Error.
-std::pair<int, int> ParseMotionLabel(const std::string& text);
 
 }  // namespace pocsynth::cli

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catalog/catalogue_reader.h"
+#include "catalog/motion_label.h"
 #include "cli/enumerate_command.h"
 #include "engine/actuation.h"
 #include "engine/engine_agreement.h"
@@ -152,7 +153,7 @@ std::optional<engine::ArrangementPreset> PresetOption(const std::string& text,
 catalog::Filter FilterOf(const QueryOptions& options) {
   catalog::Filter filter;
   if (!options.poc.empty()) {
-    const auto [t, r] = ParseMotionLabel(options.poc);
+    const auto [t, r] = catalog::ParseMotionLabel(options.poc);
     filter.t = t;
     filter.r = r;
   }

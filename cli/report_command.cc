@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "catalog/catalogue_reader.h"
+#include "catalog/motion_label.h"
 #include "cli/draw_command.h"
 #include "cli/query_command.h"
 #include "cli/enumerate_command.h"
@@ -60,7 +61,7 @@ int RunReport(const ReportOptions& options) {
   catalog::Filter filter;
   std::string query = "pocsynth query --db " + Quoted(options.db);
   if (!options.poc.empty()) {
-    const auto [t, r] = ParseMotionLabel(options.poc);
+    const auto [t, r] = catalog::ParseMotionLabel(options.poc);
     filter.t = t;
     filter.r = r;
     query += " --poc " + options.poc;
