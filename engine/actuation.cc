@@ -39,7 +39,11 @@ namespace {
 // bases): the numeric check's rule (kRankTolerance, kMinRankGap).
 int RankOf(const SmallMatrix& m, bool& clear) {
   if (m.rows() == 0 || m.cols() == 0) return 0;
-  const Eigen::JacobiSVD<SmallMatrix> svd(m);
+  // A dynamic SVD (the one the rest of the engine instantiates): the square
+  // case rarely gets here, and a bounded-size SVD takes this file from 31 s
+  // to 53 s to compile (g++ -O2 -g), more under the sanitizers.
+  const Eigen::MatrixXd dynamic = m;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(dynamic);
   const RankDecision decision = DecideRank(svd.singularValues(), 1.0);
   clear = clear && decision.clear;
   return decision.rank;
