@@ -163,25 +163,35 @@ TEST_F(QueryFiltersTest, PureKeepsDisplacementSubgroupsOnly) {
 // first joint of every leg; the stored best scheme is a valid one that
 // `analyze --actuated` confirms.
 TEST_F(QueryFiltersTest, ActuatedBaseKeepsRowsWithMotorsOnTheBase) {
-  const auto base = Query("--actuated base --poc 3T --legs 3");
-  ASSERT_GT(base.size(), 20u);
+  // The query (its first 100 rows: a full listing takes a minute
+  // under the sanitizers).
+  const auto base = Query("--actuated base --poc 3T --legs 3 --limit 100");
+  ASSERT_EQ(base.size(), 100u);
   for (const auto& row : base) {
     ASSERT_EQ(row["actuation"]["status"], "decided") << row["notation"];
     EXPECT_EQ(row["actuation"]["best"], "1/1/1") << row["notation"];
     EXPECT_TRUE(row["actuation"]["base_mounted"].get<bool>());
   }
-  // Every default 3T 3-leg row with such a best scheme is listed, and some
-  // default rows have their best motors elsewhere.
-  std::size_t expected = 0, elsewhere = 0;
-  for (const auto& row : Query("--poc 3T --legs 3")) {
+  // Exactly the rows whose best scheme is on the base, on one base preset
+  // (a few hundred rows): every default row with such a best scheme is
+  // listed, and some default rows have their best motors elsewhere.
+  const auto on_coplanar = Query("--actuated base --poc 3T --legs 3 --base coplanar");
+  std::set<std::int64_t> expected;
+  std::size_t elsewhere = 0;
+  for (const auto& row : Query("--poc 3T --legs 3 --base coplanar")) {
     const auto& a = row["actuation"];
     if (a["status"] == "decided" && a.value("schemes", 0) > 0) {
-      (a["best"] == "1/1/1" ? expected : elsewhere) += 1;
+      if (a["best"] == "1/1/1") {
+        expected.insert(row["id"].get<std::int64_t>());
+      } else {
+        ++elsewhere;
+      }
     }
   }
-  EXPECT_EQ(base.size(), expected);
+  EXPECT_EQ(Ids(on_coplanar), expected);
+  EXPECT_GT(expected.size(), 100u);
   EXPECT_GT(elsewhere, 0u);
-  // `any` keeps every row with a valid scheme.
+  // `any` keeps only rows with a valid scheme.
   for (const auto& row : Query("--actuated any --limit 200")) {
     EXPECT_GT(row["actuation"]["schemes"].get<int>(), 0) << row["notation"];
   }
