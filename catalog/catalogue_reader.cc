@@ -129,7 +129,9 @@ QuerySql BuildQuery(const Filter& filter) {
   if (filter.mobile_only) terms.push_back("((code >> 13) & 31) > 0");
   // mechanisms.motion, bits of row_codec.h's motion_bits.
   if (filter.regular_only) {
-    terms.push_back(fmt::format("((motion >> {}) & 3) = 0", motion_bits::kClass));
+    // Regular and decided: an undecided finite analysis keeps class 0.
+    terms.push_back(fmt::format("((motion >> {}) & 3) = 0 AND ((motion >> {}) & 1) = 0",
+                                motion_bits::kClass, motion_bits::kUndecided));
   }
   if (filter.pure_only) terms.push_back(fmt::format("((motion >> {}) & 1) = 1", motion_bits::kPure));
   // mechanisms.actuation, bits of row_codec.h's actuation_bits: decided, with

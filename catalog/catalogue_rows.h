@@ -54,6 +54,9 @@ struct MobilityRow {
   int instantaneous_r = 0;
   int internal_dof = 0;  ///< leg motions with the platform held still, 0..31
   bool pure = false;     ///< the platform motion is a displacement subgroup
+  /// False when the finite analysis could not decide (engine
+  /// FiniteMobility::decided): dof, t, r are then the first-order figures.
+  bool decided = true;
 
   friend bool operator==(const MobilityRow&, const MobilityRow&) = default;
 };
@@ -186,7 +189,8 @@ struct Filter {
   std::optional<engine::ArrangementPreset> platform;  ///< a preset, not kMatrix
   /// Only rows with a finite DOF > 0.
   bool mobile_only = false;
-  /// Only rows whose reference configuration is regular (mobility class).
+  /// Only rows whose reference configuration is regular (mobility class) and
+  /// whose finite mobility was decided.
   bool regular_only = false;
   /// Only rows whose platform motion is a displacement subgroup.
   bool pure_only = false;

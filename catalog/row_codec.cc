@@ -89,6 +89,7 @@ std::int64_t PackMotionCode(const MechanismRow& row) {
   code |= std::int64_t{(m.instantaneous_r - row.r) & 3} << bits::kInstantaneousR;
   code |= std::int64_t{m.internal_dof} << bits::kInternalDof;
   if (row.numeric) code |= std::int64_t{row.numeric->compared} << bits::kCompared;
+  code |= std::int64_t{!m.decided} << bits::kUndecided;
   return code;
 }
 
@@ -101,6 +102,7 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   m.instantaneous_t = static_cast<int>((row.t + Field(motion, bits::kInstantaneousT, 2)) & 3);
   m.instantaneous_r = static_cast<int>((row.r + Field(motion, bits::kInstantaneousR, 2)) & 3);
   m.internal_dof = static_cast<int>(Field(motion, bits::kInternalDof, 5));
+  m.decided = Field(motion, bits::kUndecided, 1) == 0;
   if (row.numeric) row.numeric->compared = Field(motion, bits::kCompared, 1) != 0;
 }
 

@@ -47,6 +47,7 @@ inline constexpr int kInstantaneousT = 8;      // 2 bits, minus t, mod 4
 inline constexpr int kInstantaneousR = 10;     // 2 bits, minus r, mod 4
 inline constexpr int kInternalDof = 12;        // 5 bits
 inline constexpr int kCompared = 17;           // 1 bit, numeric check rows only
+inline constexpr int kUndecided = 18;          // 1 bit: the finite analysis did not decide
 }  // namespace motion_bits
 
 /// mechanisms.motion of `row` (its mobility and finite dof, t, r). Throws

@@ -73,6 +73,7 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
   row.mobility.instantaneous_r = item.instantaneous_r;
   row.mobility.internal_dof = item.internal_dof;
   row.mobility.pure = item.pure;
+  row.mobility.decided = item.finite_decided;
   if (item.numeric_run) {
     catalog::NumericRow numeric;
     numeric.dof = item.numeric_dof;

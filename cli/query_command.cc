@@ -99,7 +99,8 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
         {"r", mobility.instantaneous_r},
         {"label", engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r)}}},
       {"internal_dof", mobility.internal_dof},
-      {"pure", mobility.pure}};
+      {"pure", mobility.pure},
+      {"decided", mobility.decided}};
   if (m.numeric) {
     const engine::Verdict verdict = VerdictOfRow(*m.numeric);
     out["numeric"] = {{"dof", m.numeric->dof},
@@ -119,6 +120,7 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
 // "; shaky: 3 instantaneous DOF 1T2R" where the row is not regular: the
 // first-order figures, which differ from the finite result, named as such.
 std::string MobilityNote(const catalog::MobilityRow& mobility) {
+  if (!mobility.decided) return "; finite mobility undecided: first-order figures";
   if (mobility.mobility_class == catalog::MobilityClass::kRegular) return "";
   return fmt::format("; {}: {} instantaneous DOF {}", MobilityClassName(mobility.mobility_class),
                      mobility.instantaneous_dof,

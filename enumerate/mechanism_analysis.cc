@@ -92,6 +92,7 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
     out.instantaneous_r = poc.mobility.instantaneous_r;
     out.internal_dof = poc.mobility.internal_dof;
     out.pure = poc.mobility.pure;
+    out.finite_decided = poc.mobility.decided;
     // Mobile at first order: a shaky structure is checked as well.
     if (options.verify_all || (options.verify_mobile && poc.mobility.instantaneous_dof > 0)) {
       const engine::NumericResult numeric = engine::CheckNumerically(mechanism);

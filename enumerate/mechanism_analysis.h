@@ -68,6 +68,7 @@ struct AnalysedItem {
   int instantaneous_r = 0;
   int internal_dof = 0;
   bool pure = false;
+  bool finite_decided = true;  ///< engine::FiniteMobility::decided
   bool numeric_run = false;
   int numeric_dof = 0;
   int numeric_t = 0;

@@ -136,6 +136,8 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --   bits 12-16  internal dof    leg motions with the platform held still
 --   bit  17     compared        the two routes decided comparable finite
 --                               results (numeric check rows; else 0)
+--   bit  18     undecided       the finite analysis could not decide: dof,
+--                               t, r are the first-order figures (v3)
 --
 -- actuation, the valid actuation schemes (engine/actuation.h): NULL when not
 -- checked (checked with the numeric check, so never with --verify none);
@@ -229,6 +231,7 @@ SELECT id, leg_ref,
   (motion >> 12) & 31 AS internal_dof,
   (motion >> 2) & 1 AS pure,
   CASE WHEN (code >> 26) & 1 THEN (motion >> 17) & 1 END AS compared,
+  1 - ((motion >> 18) & 1) AS finite_decided,
   CASE WHEN actuation IS NULL THEN 'not checked'
        WHEN actuation & 1 THEN 'undecided' ELSE 'decided' END AS actuation_status,
   CASE WHEN actuation & 1 = 0 THEN
@@ -288,7 +291,7 @@ SELECT m.id,
        m.numeric_dof, m.numeric_t, m.numeric_r, m.full_cycle, m.agrees,
        ns.name AS numeric_status, m.poc_key,
        mc.name AS mobility_class, m.instantaneous_dof, m.instantaneous_t,
-       m.instantaneous_r, m.internal_dof, m.pure, m.compared,
+       m.instantaneous_r, m.internal_dof, m.pure, m.compared, m.finite_decided,
        m.actuation_status, m.schemes,
        -- "1/1/1": per leg its driven joints, legs joined by '/'.
        CASE WHEN m.best_scheme_mask IS NOT NULL THEN

@@ -135,6 +135,15 @@ class SyntheticRows {
       row.numeric->full_cycle = Uniform(0, 1) == 1;
       row.numeric->status = static_cast<NumericStatus>(Uniform(0, 3));
     }
+    // Mostly regular, as enumerated rows are; the other classes and an
+    // undecided finite analysis now and then.
+    row.mobility.mobility_class = static_cast<MobilityClass>(Uniform(0, 9) < 8 ? 0 : Uniform(1, 2));
+    row.mobility.instantaneous_dof = row.dof + (row.mobility.mobility_class == MobilityClass::kRegular ? 0 : Uniform(0, 3));
+    row.mobility.instantaneous_t = row.t;
+    row.mobility.instantaneous_r = row.r;
+    row.mobility.internal_dof = Uniform(0, 9) == 0 ? Uniform(1, 3) : 0;
+    row.mobility.pure = Uniform(0, 3) == 0;
+    row.mobility.decided = Uniform(0, 49) != 0;
     if (row.dof > 0) {
       // Checked with the numeric check: a scheme count and a best scheme of
       // one joint per leg among the first three, as enumerated rows have.

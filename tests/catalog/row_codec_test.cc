@@ -257,6 +257,32 @@ TEST(CatalogRowCodec, ActuationRoundTripsAndTheViewDecodesIt) {
   EXPECT_GT(base, 50);  // the random rows hold base-mounted schemes too
 }
 
+TEST(CatalogRowCodec, UndecidedFiniteMobilityRoundTripsAndTheViewShowsIt) {
+  Database db(":memory:");
+  ApplySchema(db);
+  Statement insert(db, "INSERT INTO mechanisms (id, leg_ref, code, motion) VALUES (?1, 1, ?2, ?3)");
+  std::mt19937 random(17);
+  std::vector<bool> decided;
+  for (int i = 0; i < 200; ++i) {
+    MechanismRow row = RandomRow(random);
+    row.mobility.instantaneous_dof = row.dof;
+    row.mobility.instantaneous_t = row.t;
+    row.mobility.instantaneous_r = row.r;
+    row.mobility.decided = i % 3 != 0;
+    MechanismRow back = row;
+    back.mobility = {};
+    UnpackMotionCode(PackMotionCode(row), back);
+    ASSERT_EQ(back.mobility, row.mobility) << "row " << i;
+    insert.Bind(1, i).Bind(2, PackMechanismCode(row, row.joints)).Bind(3, PackMotionCode(row)).Run();
+    decided.push_back(row.mobility.decided);
+  }
+  Statement select(db, "SELECT finite_decided FROM mechanisms_readable ORDER BY id");
+  for (const bool d : decided) {
+    ASSERT_TRUE(select.Step());
+    EXPECT_EQ(select.ColumnInt(0), d ? 1 : 0);
+  }
+}
+
 TEST(CatalogRowCodec, ATypicalActuationFitsInThreeBytes) {
   // 3 legs, one motor per leg at joint 5, 200 schemes: positions form, below
   // 2^23 (SQLite's 3-byte integers).
