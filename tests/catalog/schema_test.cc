@@ -26,7 +26,7 @@ using testing::Mechanism;
 /// byte on a regular row) and schema version 3's actuation column: one
 /// header byte, and 3 value bytes (4 for 5-6 legs) on a mobile checked row
 /// (NULL elsewhere). The synthetic rows below (every row checked, 6 in 7
-/// mobile, k up to 6) take 32.2 bytes in v2 and 35.9 in v3; enumerated
+/// mobile, k up to 6, with mobility figures) take 34.5 bytes in v3; enumerated
 /// 3-leg catalogues take less (README, performance table).
 constexpr double kMaxBytesPerMechanismRow = 36.0;
 
