@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 
 #include "cli/analysis_report.h"
 
@@ -12,8 +11,7 @@ namespace pocsynth::cli {
 namespace {
 
 std::string SchemeLine(const engine::DrivenJoints& joints, int legs) {
-  const bool base = std::all_of(joints.begin(), joints.end(),
-                                [](const engine::JointRef& ref) { return ref.joint == 0; });
+  const bool base = engine::IsBaseMounted(engine::PackScheme(joints));
   return fmt::format("  {}  ({}{})\n", engine::DrivenJointsText(joints),
                      engine::CompactScheme(joints, legs), base ? ", motors on the base" : "");
 }

@@ -15,29 +15,25 @@ namespace pocsynth::cli {
 static_assert(engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask) &&
               !engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask << 1));
 
-// The catalogue's status enums mirror the engine's value for value (and the
-// poc_statuses / numeric_statuses tables): the casts below rely on it.
-static_assert(static_cast<int>(catalog::PocStatus::kDecided) ==
-                  static_cast<int>(engine::PocStatus::kDecided) &&
-              static_cast<int>(catalog::PocStatus::kDegenerateLeg) ==
-                  static_cast<int>(engine::PocStatus::kDegenerateLeg) &&
-              static_cast<int>(catalog::PocStatus::kUndecidedGeometry) ==
-                  static_cast<int>(engine::PocStatus::kUndecidedGeometry));
-static_assert(static_cast<int>(catalog::NumericStatus::kOk) ==
-                  static_cast<int>(engine::NumericStatus::kOk) &&
-              static_cast<int>(catalog::NumericStatus::kAmbiguousRank) ==
-                  static_cast<int>(engine::NumericStatus::kAmbiguousRank) &&
-              static_cast<int>(catalog::NumericStatus::kNoGeometry) ==
-                  static_cast<int>(engine::NumericStatus::kNoGeometry) &&
-              static_cast<int>(catalog::NumericStatus::kWalkFailed) ==
-                  static_cast<int>(engine::NumericStatus::kWalkFailed));
-static_assert(static_cast<int>(catalog::MobilityClass::kRegular) ==
-                  static_cast<int>(engine::MobilityClass::kRegular) &&
-              static_cast<int>(catalog::MobilityClass::kShaky) ==
-                  static_cast<int>(engine::MobilityClass::kShaky) &&
-              static_cast<int>(catalog::MobilityClass::kSingular) ==
-                  static_cast<int>(engine::MobilityClass::kSingular),
-              "catalog::MobilityClass mirrors engine::MobilityClass and mobility_classes.id");
+// The catalogue's enums mirror the engine's value for value (and the
+// poc_statuses / numeric_statuses / mobility_classes tables): the casts below
+// rely on it.
+template <typename A, typename B>
+constexpr bool SameValue(A a, B b) {
+  return static_cast<int>(a) == static_cast<int>(b);
+}
+static_assert(SameValue(catalog::PocStatus::kDecided, engine::PocStatus::kDecided) &&
+              SameValue(catalog::PocStatus::kDegenerateLeg, engine::PocStatus::kDegenerateLeg) &&
+              SameValue(catalog::PocStatus::kUndecidedGeometry,
+                        engine::PocStatus::kUndecidedGeometry));
+static_assert(SameValue(catalog::NumericStatus::kOk, engine::NumericStatus::kOk) &&
+              SameValue(catalog::NumericStatus::kAmbiguousRank,
+                        engine::NumericStatus::kAmbiguousRank) &&
+              SameValue(catalog::NumericStatus::kNoGeometry, engine::NumericStatus::kNoGeometry) &&
+              SameValue(catalog::NumericStatus::kWalkFailed, engine::NumericStatus::kWalkFailed));
+static_assert(SameValue(catalog::MobilityClass::kRegular, engine::MobilityClass::kRegular) &&
+              SameValue(catalog::MobilityClass::kShaky, engine::MobilityClass::kShaky) &&
+              SameValue(catalog::MobilityClass::kSingular, engine::MobilityClass::kSingular));
 
 std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const JobLegs& legs) {
   std::vector<std::int64_t> ids;

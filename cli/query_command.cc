@@ -44,17 +44,44 @@ engine::Verdict VerdictOfRow(const catalog::NumericRow& numeric) {
   return engine::VerdictOf(numeric.compared, numeric.agrees);
 }
 
-// The row's actuation: its status, scheme count and best scheme (compact).
-nlohmann::json ActuationJsonOf(const catalog::MechanismRow& m) {
-  if (!m.actuation) return {{"status", "not checked"}};
-  if (!m.actuation->decided) return {{"status", "undecided"}};
-  nlohmann::json out = {{"status", "decided"}, {"schemes", m.actuation->schemes}};
-  if (m.actuation->schemes > 0) {
+// The row's actuation, decoded once for the text, JSON and CSV forms.
+struct RowActuation {
+  const char* status = "not checked";  // "decided", "undecided", "not checked"
+  bool decided = false;
+  int schemes = 0;
+  std::string best;         // compact form, "1/1/1"; empty when none
+  std::string best_joints;  // "L1.J1,L2.J1,L3.J1"
+  bool base_mounted = false;
+};
+
+RowActuation RowActuationOf(const catalog::MechanismRow& m) {
+  RowActuation out;
+  if (!m.actuation) return out;
+  if (!m.actuation->decided) {
+    out.status = "undecided";
+    return out;
+  }
+  out.status = "decided";
+  out.decided = true;
+  out.schemes = m.actuation->schemes;
+  if (out.schemes > 0) {
     const engine::DrivenJoints best = engine::UnpackScheme(m.actuation->best, m.leg_count());
-    out["best"] = engine::CompactScheme(best, m.leg_count());
-    out["best_joints"] = engine::DrivenJointsText(best);
-    out["base_mounted"] = std::all_of(best.begin(), best.end(),
-                                      [](const engine::JointRef& ref) { return ref.joint == 0; });
+    out.best = engine::CompactScheme(best, m.leg_count());
+    out.best_joints = engine::DrivenJointsText(best);
+    out.base_mounted = engine::IsBaseMounted(m.actuation->best);
+  }
+  return out;
+}
+
+nlohmann::json ActuationJsonOf(const catalog::MechanismRow& m) {
+  const RowActuation a = RowActuationOf(m);
+  nlohmann::json out = {{"status", a.status}};
+  if (!a.decided) return out;
+  out["schemes"] = a.schemes;
+  if (a.schemes > 0) {
+    out["best"] = a.best;
+    out["best_joints"] = a.best_joints;
+    out["base_mounted"] = a.base_mounted;
   }
   return out;
 }
@@ -62,16 +89,13 @@ nlohmann::json ActuationJsonOf(const catalog::MechanismRow& m) {
 // "motors 1/1/1 (27 schemes)": the best actuation scheme in compact form
 // (per leg the driven joint positions, '-' for none) and how many are valid.
 std::string ActuationText(const catalog::MechanismRow& m) {
+  const RowActuation a = RowActuationOf(m);
   if (!m.actuation) return "actuation not checked";
-  if (!m.actuation->decided) return "actuation undecided";
-  if (m.actuation->schemes == 0) return "no valid motors";
-  return fmt::format("motors {} ({} scheme{})",
-                     engine::CompactScheme(engine::UnpackScheme(m.actuation->best, m.leg_count()),
-                                           m.leg_count()),
-                     m.actuation->schemes == catalog::kMaxStoredSchemes
-                         ? fmt::format("{} or more", m.actuation->schemes)
-                         : std::to_string(m.actuation->schemes),
-                     m.actuation->schemes == 1 ? "" : "s");
+  if (!a.decided) return "actuation undecided";
+  if (a.schemes == 0) return "no valid motors";
+  return fmt::format("motors {} ({}{} scheme{})", a.best, a.schemes,
+                     a.schemes == catalog::kMaxStoredSchemes ? " or more" : "",
+                     a.schemes == 1 ? "" : "s");
 }
 
 nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
@@ -228,13 +252,9 @@ void PrintCsvRow(const catalog::CatalogueEntry& e) {
   std::cout << fmt::format("{},{},{},{},{},{},", MobilityClassName(mobility.mobility_class),
                            mobility.instantaneous_dof, mobility.instantaneous_t,
                            mobility.instantaneous_r, mobility.internal_dof, mobility.pure ? 1 : 0);
-  const nlohmann::json actuation = ActuationJsonOf(m);
-  std::cout << fmt::format(
-      "{},{},{},{}\n", actuation["status"].get<std::string>(),
-      actuation.contains("schemes") ? std::to_string(actuation["schemes"].get<int>()) : "",
-      actuation.contains("best") ? actuation["best"].get<std::string>() : "",
-      actuation.contains("base_mounted") ? (actuation["base_mounted"].get<bool>() ? "1" : "0")
-                                         : "");
+  const RowActuation a = RowActuationOf(m);
+  std::cout << fmt::format("{},{},{},{}\n", a.status, a.decided ? std::to_string(a.schemes) : "",
+                           a.best, a.schemes > 0 ? (a.base_mounted ? "1" : "0") : "");
 }
 
 std::string TextRow(const catalog::CatalogueEntry& e) {

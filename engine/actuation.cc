@@ -267,6 +267,15 @@ void ActuationAnalysis::Prepare(const FiniteMobility& mobility) {
   decided_ = true;
 }
 
+SmallMatrix ActuationAnalysis::LockedRows(const DrivenJoints& joints) const {
+  SmallMatrix rows(static_cast<Eigen::Index>(joints.size()), kernel_.cols());
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    rows.row(static_cast<Eigen::Index>(i)) =
+        kernel_.row(mechanism_.Global(joints[i].leg, joints[i].joint));
+  }
+  return rows;
+}
+
 ActuationAnalysis::Ranks ActuationAnalysis::Uncontrolled(const DrivenJoints& joints) const {
   // uncontrolled = dim(null K_S) - dim(null K_S ∩ null W^T)
   //              = (m - rank K_S) - (m - d - rank K_S Z) = d - rank K_S + rank K_S Z,
@@ -276,10 +285,7 @@ ActuationAnalysis::Ranks ActuationAnalysis::Uncontrolled(const DrivenJoints& joi
   // microseconds, an enumeration checks a hundred per mechanism.
   const int m = static_cast<int>(kernel_.cols());
   const int s = static_cast<int>(joints.size());
-  SmallMatrix locked(s, m);
-  for (int i = 0; i < s; ++i) {
-    locked.row(i) = kernel_.row(mechanism_.Global(joints[i].leg, joints[i].joint));
-  }
+  const SmallMatrix locked = LockedRows(joints);
   Ranks out;
   if (s == m && internal_.cols() == 0 && std::abs(locked.determinant()) > kFullRankDeterminant) {
     return out;  // K_S is square and regular: nothing uncontrolled
@@ -313,11 +319,7 @@ ActuationVerdict ActuationAnalysis::Check(const DrivenJoints& joints) const {
   const int m = static_cast<int>(kernel_.cols());
   Eigen::MatrixXd free_motions = Eigen::MatrixXd::Identity(m, m);
   if (!joints.empty()) {
-    Eigen::MatrixXd locked(joints.size(), m);
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-      locked.row(static_cast<Eigen::Index>(i)) =
-          kernel_.row(mechanism_.Global(joints[i].leg, joints[i].joint));
-    }
+    const Eigen::MatrixXd locked = LockedRows(joints);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(locked, Eigen::ComputeFullV);
     const int rank = DecideRank(svd.singularValues(), 1.0).rank;
     free_motions = svd.matrixV().rightCols(m - rank);

@@ -118,6 +118,8 @@ class ActuationAnalysis {
     bool clear = true;
   };
   Ranks Uncontrolled(const DrivenJoints& joints) const;
+  /// K_S: the kernel's rows of the driven joints.
+  SmallMatrix LockedRows(const DrivenJoints& joints) const;
   void Prepare(const FiniteMobility& mobility);
 
   const Mechanism& mechanism_;
