@@ -57,6 +57,13 @@ struct MobilityRow {
   /// False when the finite analysis could not decide (engine
   /// FiniteMobility::decided): dof, t, r are then the first-order figures.
   bool decided = true;
+  /// The result follows the operation mode of the declared relations, which
+  /// the mechanism can leave at the reference configuration (engine
+  /// FiniteMobility::leaves_mode).
+  bool leaves_mode = false;
+  /// False when no motion keeps the declared relations: the figures are the
+  /// mechanism's motion, not of its declared topology.
+  bool keeps_relations = true;
 
   friend bool operator==(const MobilityRow&, const MobilityRow&) = default;
 };

@@ -90,6 +90,8 @@ std::int64_t PackMotionCode(const MechanismRow& row) {
   code |= std::int64_t{m.internal_dof} << bits::kInternalDof;
   if (row.numeric) code |= std::int64_t{row.numeric->compared} << bits::kCompared;
   code |= std::int64_t{!m.decided} << bits::kUndecided;
+  code |= std::int64_t{m.leaves_mode} << bits::kLeavesMode;
+  code |= std::int64_t{!m.keeps_relations} << bits::kBreaksRelations;
   return code;
 }
 
@@ -103,6 +105,8 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   m.instantaneous_r = static_cast<int>((row.r + Field(motion, bits::kInstantaneousR, 2)) & 3);
   m.internal_dof = static_cast<int>(Field(motion, bits::kInternalDof, 5));
   m.decided = Field(motion, bits::kUndecided, 1) == 0;
+  m.leaves_mode = Field(motion, bits::kLeavesMode, 1) != 0;
+  m.keeps_relations = Field(motion, bits::kBreaksRelations, 1) == 0;
   if (row.numeric) row.numeric->compared = Field(motion, bits::kCompared, 1) != 0;
 }
 

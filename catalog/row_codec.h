@@ -48,6 +48,8 @@ inline constexpr int kInstantaneousR = 10;     // 2 bits, minus r, mod 4
 inline constexpr int kInternalDof = 12;        // 5 bits
 inline constexpr int kCompared = 17;           // 1 bit, numeric check rows only
 inline constexpr int kUndecided = 18;          // 1 bit: the finite analysis did not decide
+inline constexpr int kLeavesMode = 19;         // 1 bit: an operation mode the mechanism can leave
+inline constexpr int kBreaksRelations = 20;    // 1 bit: no motion keeps the declared relations
 }  // namespace motion_bits
 
 /// mechanisms.motion of `row` (its mobility and finite dof, t, r). Throws

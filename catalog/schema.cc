@@ -84,9 +84,12 @@ void CheckSchema(Database& db) {
   }
   if (*version < kSchemaVersion) {
     // Version 1 stored first-order (instantaneous) mobility as the result,
-    // version 2 no actuation; neither can be migrated without analysing the
-    // rows again.
-    const char* what = *version == 1 ? "first-order mobility" : "no actuation schemes";
+    // version 2 no actuation, version 3 the mechanism's motion where only an
+    // operation mode keeps the declared relations; none can be migrated
+    // without analysing the rows again.
+    const char* what = *version == 1   ? "first-order mobility"
+                       : *version == 2 ? "no actuation schemes"
+                                       : "no operation modes of the declared relations";
     throw Error(fmt::format(
         "{} has catalogue schema version {} ({}); this program reads version "
         "{}: rebuild it with `pocsynth enumerate --db NEW.db` and the parameters of its run{}",

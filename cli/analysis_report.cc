@@ -41,9 +41,29 @@ nlohmann::json MobilityJson(const engine::FiniteMobility& mobility) {
                         {"pure", mobility.pure},
                         {"method", engine::FiniteMethodName(mobility.method)},
                         {"decided", mobility.decided},
-                        {"keeps_relations", mobility.keeps_relations}};
+                        {"keeps_relations", mobility.keeps_relations},
+                        {"leaves_mode", mobility.leaves_mode}};
   if (!mobility.detail.empty()) out["detail"] = mobility.detail;
   return out;
+}
+
+// What the finite motion does to the declared relations, when it is not
+// simply keeping them: it follows an operation mode the mechanism can leave,
+// or the motion does not keep them.
+std::string RelationsText(const engine::FiniteMobility& m) {
+  if (m.leaves_mode) {
+    return fmt::format(
+        "Operation mode: the result is the motion that keeps the declared relations; the "
+        "mechanism can leave it here ({} on another motion)\n",
+        m.detail);
+  }
+  if (m.decided && !m.keeps_relations) {
+    return fmt::format(
+        "Declared relations: the motion does not keep them ({}); the figures are the "
+        "mechanism's motion, not of its declared topology\n",
+        m.detail);
+  }
+  return "";
 }
 
 // "DOF 0 (rigid); shaky: 3 instantaneous DOF, 1T2R, at this configuration
@@ -169,6 +189,7 @@ std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
     text += fmt::format("Finite mobility undecided ({}): the figures are first-order\n",
                         poc.mobility.detail);
   }
+  text += RelationsText(poc.mobility);
   for (int l = 0; l < mechanism.leg_count(); ++l) {
     const engine::Closure leg = engine::CloseLeg(mechanism.spec().legs[l]);
     const engine::LegPoc& leg_poc = poc.legs[l];

@@ -70,6 +70,8 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
   row.mobility.internal_dof = item.internal_dof;
   row.mobility.pure = item.pure;
   row.mobility.decided = item.finite_decided;
+  row.mobility.leaves_mode = item.leaves_mode;
+  row.mobility.keeps_relations = item.keeps_relations;
   if (item.numeric_run) {
     catalog::NumericRow numeric;
     numeric.dof = item.numeric_dof;

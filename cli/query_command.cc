@@ -124,7 +124,9 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
         {"label", engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r)}}},
       {"internal_dof", mobility.internal_dof},
       {"pure", mobility.pure},
-      {"decided", mobility.decided}};
+      {"decided", mobility.decided},
+      {"keeps_relations", mobility.keeps_relations},
+      {"leaves_mode", mobility.leaves_mode}};
   if (m.numeric) {
     const engine::Verdict verdict = VerdictOfRow(*m.numeric);
     out["numeric"] = {{"dof", m.numeric->dof},
@@ -143,12 +145,19 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
 
 // "; shaky: 3 instantaneous DOF 1T2R" where the row is not regular: the
 // first-order figures, which differ from the finite result, named as such.
+// An operation mode the mechanism can leave, or relations the motion does not
+// keep, follow it.
 std::string MobilityNote(const catalog::MobilityRow& mobility) {
   if (!mobility.decided) return "; finite mobility undecided: first-order figures";
-  if (mobility.mobility_class == catalog::MobilityClass::kRegular) return "";
-  return fmt::format("; {}: {} instantaneous DOF {}", MobilityClassName(mobility.mobility_class),
-                     mobility.instantaneous_dof,
-                     engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r));
+  std::string note;
+  if (mobility.mobility_class != catalog::MobilityClass::kRegular) {
+    note = fmt::format("; {}: {} instantaneous DOF {}", MobilityClassName(mobility.mobility_class),
+                       mobility.instantaneous_dof,
+                       engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r));
+  }
+  if (mobility.leaves_mode) note += "; operation mode of the relations, can leave it here";
+  if (!mobility.keeps_relations) note += "; the motion does not keep the declared relations";
+  return note;
 }
 
 std::string NumericText(const catalog::MechanismRow& m) {

@@ -18,6 +18,7 @@ add_library(pocsynth_engine
   geometric_realisation.cc
   loop_kinematics.cc
   second_order.cc
+  relation_residuals.cc
   finite_mobility.cc
   finite_motion.cc
   screw_check.cc

@@ -16,6 +16,7 @@
 
 #include "engine/loop_kinematics.h"
 #include "engine/random.h"
+#include "engine/relation_residuals.h"
 #include "engine/screw_check.h"
 #include "engine/second_order.h"
 #include "engine/twist_space.h"
@@ -132,6 +133,31 @@ FirstOrder FirstOrderAt(const std::vector<LegTwists>& twists,
   return out;
 }
 
+// The first order of the motion that keeps the declared relations: the
+// kernel of the closure Jacobian stacked on the relations' Jacobian (no
+// left null space: the mode is decided by the local dimension test alone).
+FirstOrder FirstOrderKeeping(const LoopKinematics& kinematics,
+                             const LoopState& state,
+                             const RelationResiduals& relations,
+                             const RankRule& rule) {
+  const int total = kinematics.total();
+  const int closure_rows = 6 * (kinematics.legs() - 1);
+  Eigen::MatrixXd jacobian(closure_rows + relations.rows(), total);
+  if (closure_rows > 0) jacobian.topRows(closure_rows) = ClosureJacobian(state.twists, total);
+  jacobian.bottomRows(relations.rows()) =
+      relations.Jacobian(kinematics.MovedAxes(state), state);
+  FirstOrder out;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
+  const int rank = DecidedRank(svd.singularValues(), rule, out.clear);
+  if (rank > 0) out.smallest_kept = svd.singularValues()(rank - 1);
+  out.dof = total - rank;
+  out.kernel = svd.matrixV().rightCols(out.dof);
+  out.left_null = ResidualBasis(0, 0);
+  const int f1 = static_cast<int>(state.twists[0].cols());
+  PlatformMotion(state.twists[0] * out.kernel.topRows(f1), out);
+  return out;
+}
+
 // The first order at q0 when the POC engine has decided it already (its DOF,
 // t, r and orthonormal platform twist basis on the same realisation): the
 // kernel and the complement of the range from two column-pivoted QR
@@ -230,12 +256,17 @@ struct Sample {
 
 class LocalDimensionTest {
  public:
+  /// With `relations`, the test samples the motion that keeps them: the
+  /// projections keep them, and a nearby configuration's first order is that
+  /// of the closure and the relations together.
   LocalDimensionTest(const LoopKinematics& kinematics,
                      const FirstOrder& reference,
-                     const FiniteOptions& options)
+                     const FiniteOptions& options,
+                     const RelationResiduals* relations = nullptr)
       : kinematics_(kinematics),
         reference_(reference),
         options_(options),
+        relations_(relations),
         radius_(std::clamp(reference.smallest_kept * kRadiusPerSingularValue,
                            kSmallestRadius,
                            options.radius)),
@@ -288,11 +319,17 @@ class LocalDimensionTest {
       LoopState state;
       JointVector q = large[order[i]].q;
       kinematics_.Evaluate(q, state);
-      landing.push_back(
-          FirstOrderAt(state.twists, kinematics_.total(), kSampleRule));
+      landing.push_back(relations_ != nullptr
+                            ? FirstOrderKeeping(kinematics_, state, *relations_, kSampleRule)
+                            : FirstOrderAt(state.twists, kinematics_.total(), kSampleRule));
+      landing_q_.push_back(q);
       if (!landing.back().clear) {
         detail_ = "the rank at a nearby configuration is unclear";
         return Undecided(out);
+      }
+      if (relations_ != nullptr) {
+        keeps.push_back(true);
+        continue;
       }
       const std::string broken =
           FindViolatedRelation(kinematics_.mechanism().closure(),
@@ -301,10 +338,7 @@ class LocalDimensionTest {
       keeps.push_back(broken.empty());
       if (!broken.empty() && out.keeps_relations) {
         out.keeps_relations = false;
-        out.detail = fmt::format(
-            "{} at a nearby configuration (the mechanism can leave the "
-            "operation mode of its declared relations)",
-            broken);
+        out.detail = fmt::format("{} at a nearby configuration", broken);
       }
     }
     // Follow a motion that keeps the declared relations where one was met.
@@ -316,6 +350,7 @@ class LocalDimensionTest {
       if (better) chosen = i;
     }
     const FirstOrder& at = landing[chosen];
+    chosen_ = chosen;
     out.dof = std::min(displaced, at.dof);
     if (out.dof == m0) {
       out.mobility_class = MobilityClass::kRegular;
@@ -351,6 +386,12 @@ class LocalDimensionTest {
     return out;
   }
 
+  /// The nearby configuration whose first order decided the result (after a
+  /// decided Run that reached the landing step).
+  const JointVector* ChosenLanding() const {
+    return chosen_ >= 0 ? &landing_q_[chosen_] : nullptr;
+  }
+
  private:
   JointVector RandomKernelDirection() {
     Eigen::VectorXd g(reference_.dof);
@@ -370,7 +411,10 @@ class LocalDimensionTest {
         if (attempt > 0) d = RandomKernelDirection();
         JointVector q = radius * d;
         LoopState state;
-        if (!kinematics_.Project(q, state)) continue;
+        const bool converged = relations_ != nullptr
+                                   ? kinematics_.ProjectKeeping(q, state, *relations_)
+                                   : kinematics_.Project(q, state);
+        if (!converged) continue;
         out.push_back({q, Log(state.platform[0]), q.norm()});
         projected = true;
       }
@@ -432,9 +476,12 @@ class LocalDimensionTest {
   const LoopKinematics& kinematics_;
   const FirstOrder& reference_;
   const FiniteOptions& options_;
+  const RelationResiduals* relations_;
   const double radius_;
   Random random_;
   std::string detail_;
+  std::vector<JointVector> landing_q_;
+  int chosen_ = -1;
 };
 
 void SetInstantaneous(const FirstOrder& first, FiniteMobility& out) {
@@ -454,12 +501,21 @@ void AsInstantaneous(const FirstOrder& first, FiniteMobility& out) {
 // A regular motion is a displacement subgroup when its twist space is a
 // subalgebra that one nearby configuration of the motion shares. The nearby
 // configuration is a random point at the test radius projected onto V;
-// `kernel` (if given) keeps the point on the motion's tangent.
-bool RegularMotionIsPure(const LoopKinematics& kinematics,
-                         const BasisMatrix& platform,
-                         const JointMatrix* kernel,
-                         const FiniteOptions& options) {
-  if (!IsSubalgebra(platform)) return false;
+// `kernel` (if given) keeps the point on the motion's tangent. The same
+// point tells whether the motion keeps the declared relations: V is smooth
+// at a regular q0, so the configurations that keep them are either all of V
+// near q0 or a thinner part of it, no motion of their own; a relation lost
+// at the sample (by O(radius) or O(radius^2), far above the check's 1e-7)
+// is lost by the mechanism's motion.
+void CheckRegularMotion(const LoopKinematics& kinematics,
+                        const BasisMatrix& platform,
+                        const JointMatrix* kernel,
+                        const FiniteOptions& options,
+                        FiniteMobility& out) {
+  const bool subalgebra = IsSubalgebra(platform);
+  const bool relations = !RelationResiduals(kinematics.mechanism()).empty();
+  out.pure = false;
+  if (!subalgebra && !relations) return;
   Random random(options.seed);
   JointVector q(kinematics.total());
   if (kernel != nullptr) {
@@ -471,8 +527,15 @@ bool RegularMotionIsPure(const LoopKinematics& kinematics,
   }
   q *= options.radius / q.norm();
   LoopState state;
-  if (!kinematics.Project(q, state)) return false;
-  return SameSpace(platform, PlatformTwistsAt(state.twists));
+  if (!kinematics.Project(q, state)) return;
+  out.pure = subalgebra && SameSpace(platform, PlatformTwistsAt(state.twists));
+  if (!relations) return;
+  const std::string broken = FindViolatedRelation(
+      kinematics.mechanism().closure(), kinematics.MovedAxes(state), kWalkRelationTolerance);
+  if (!broken.empty()) {
+    out.keeps_relations = false;
+    out.detail = fmt::format("{} at a nearby configuration", broken);
+  }
 }
 
 }  // namespace
@@ -507,6 +570,56 @@ namespace {
 
 FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first,
                        const FiniteOptions& options);
+
+// A sampled motion through the singular q0 broke a declared relation. The
+// configurations that keep the relations (the closure and the relation
+// equations together) are sampled the same way; where they form a piece of
+// the configuration space of their own, an operation mode (at a generic
+// configuration of it the closure alone allows no more motion), the result
+// is that mode's motion and says the mechanism can leave it at q0.
+// Otherwise no motion keeps the relations and `finite` stays the
+// mechanism's.
+void FollowOperationMode(const LoopKinematics& kinematics, const FirstOrder& first,
+                         const FiniteOptions& options, FiniteMobility& finite) {
+  const RelationResiduals relations(kinematics.mechanism());
+  if (relations.empty()) return;
+  LoopState home;
+  kinematics.Evaluate(JointVector::Zero(kinematics.total()), home);
+  const FirstOrder mode_first = FirstOrderKeeping(kinematics, home, relations, kReferenceRule);
+  if (!mode_first.clear || !mode_first.platform_clear || mode_first.dof == 0) return;
+  FiniteOptions mode_options = options;
+  mode_options.seed = DeriveSeed(options.seed, 0x30de);
+  LocalDimensionTest test(kinematics, mode_first, mode_options, &relations);
+  FiniteMobility mode = test.Run();
+  const JointVector* landing = test.ChosenLanding();
+  if (!mode.decided || mode.dof == 0 || landing == nullptr) return;
+  // The relations' configurations are a component of their own when they
+  // have the largest dimension of the configuration space at q0 (a piece of
+  // that dimension inside it is one), or when at a generic one of them the
+  // closure alone allows no other motion.
+  LoopState there;
+  kinematics.Evaluate(*landing, there);
+  const FirstOrder unrestricted = FirstOrderAt(there.twists, kinematics.total(), kSampleRule);
+  const bool smooth_there = unrestricted.clear && unrestricted.dof == mode.dof;
+  // The mode's configurations lie in the configuration space: a mode larger
+  // than the sampled motion of the closure alone shows that sample missed it
+  // (Newton drawn back to q0 along a thin cusp of a singular configuration).
+  const bool larger = mode.dof > finite.dof;
+  if (finite.keeps_relations && !larger) return;
+  if (mode.dof != finite.dof && !smooth_there && !larger) return;
+  const bool left = !finite.keeps_relations;
+  const std::string broken = left ? finite.detail : std::string();
+  finite = mode;
+  // Against the closure's first order: regular where it is the mode's,
+  // singular where it drops to the mode's at the nearby configuration,
+  // shaky where it stays above it.
+  finite.mobility_class = mode.dof == first.dof ? MobilityClass::kRegular
+                          : smooth_there        ? MobilityClass::kSingular
+                                                : MobilityClass::kShaky;
+  finite.leaves_mode = left;
+  finite.keeps_relations = true;
+  finite.detail = broken;
+}
 
 }  // namespace
 
@@ -546,12 +659,17 @@ FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first
     }
     if (regular) {
       AsInstantaneous(first, out);
-      out.pure = RegularMotionIsPure(kinematics, first.platform, &first.kernel, options);
+      CheckRegularMotion(kinematics, first.platform, &first.kernel, options, out);
       return out;
     }
   }
   LocalDimensionTest test(kinematics, first, options);
   FiniteMobility finite = test.Run();
+  // At a regular q0 the configuration space is smooth: one motion, no mode
+  // to follow.
+  if (finite.decided && finite.mobility_class != MobilityClass::kRegular) {
+    FollowOperationMode(kinematics, first, options, finite);
+  }
   SetInstantaneous(first, finite);
   if (!finite.decided) AsInstantaneous(first, finite);
   return finite;
@@ -584,9 +702,7 @@ FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
     out.t = t;
     out.r = r;
     out.internal_dof = dof - (t + r);
-    out.pure = RegularMotionIsPure(LoopKinematics(mechanism, realisation), platform,
-                                   nullptr,
-                                   options);
+    CheckRegularMotion(LoopKinematics(mechanism, realisation), platform, nullptr, options, out);
   }
   if (!out.decided) {
     out.dof = dof;

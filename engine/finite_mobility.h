@@ -108,10 +108,16 @@ struct FiniteMobility {
   MobilityClass mobility_class = MobilityClass::kRegular;
   FiniteMethod method = FiniteMethod::kFullRank;
   /// False when a sampled motion of the local dimension test broke a
-  /// declared relation of the closure: the mechanism can leave the operation
-  /// mode its relations describe (`detail` names the relation). The result
-  /// follows a motion that keeps them where one was sampled.
+  /// declared relation of the closure and no operation mode keeps them
+  /// (`detail` names the relation): the figures are the mechanism's motion,
+  /// not of the topology its relations describe.
   bool keeps_relations = true;
+  /// True when the reference configuration also lies on a motion that breaks
+  /// the declared relations while the result follows the one that keeps them
+  /// (an operation mode of its own: at its generic configurations the loop
+  /// closure allows no other motion). The mechanism can leave that mode here;
+  /// `detail` names a relation the other motion breaks.
+  bool leaves_mode = false;
   /// False when the test could not decide (a projection failed, or a
   /// singular value sat between the tangent and normal scales); the figures
   /// are then the instantaneous ones and `detail` says why.

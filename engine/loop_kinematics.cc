@@ -2,6 +2,8 @@
 // projection onto the loop closure.
 #include "engine/loop_kinematics.h"
 
+#include "engine/relation_residuals.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <cmath>
@@ -180,6 +182,40 @@ bool LoopKinematics::Project(JointVector& q,
     Evaluate(q, state);
   }
   return Residual(state).norm() < kClosureTolerance;
+}
+
+// The relation residuals are at unit scale like the loop errors, so one
+// tolerance and one relative cut serve the stacked system.
+bool LoopKinematics::ProjectKeeping(JointVector& q,
+                                    LoopState& state,
+                                    const RelationResiduals& relations,
+                                    int iterations) const {
+  if (relations.empty()) return Project(q, state, iterations);
+  const int closure_rows = 6 * (legs() - 1);
+  Eigen::VectorXd e(closure_rows + relations.rows());
+  Eigen::MatrixXd jacobian(e.size(), total());
+  auto stack = [&] {
+    const std::vector<Axis> axes = MovedAxes(state);
+    if (closure_rows > 0) e.head(closure_rows) = Residual(state);
+    e.tail(relations.rows()) = relations.Residual(axes);
+    return axes;
+  };
+  Evaluate(q, state);
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    const std::vector<Axis> axes = stack();
+    const double norm = e.norm();
+    if (norm < kClosureTolerance) return true;
+    if (!(norm < 1.0)) return false;  // diverging, or not a number
+    if (closure_rows > 0) jacobian.topRows(closure_rows) = ClosureJacobian(state.twists, total());
+    jacobian.bottomRows(relations.rows()) = relations.Jacobian(axes, state);
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition;
+    decomposition.setThreshold(kNewtonCut);
+    decomposition.compute(jacobian);
+    q -= decomposition.solve(e);
+    Evaluate(q, state);
+  }
+  stack();
+  return e.norm() < kClosureTolerance;
 }
 
 std::vector<Axis> LoopKinematics::MovedAxes(const LoopState& state) const {

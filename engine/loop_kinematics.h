@@ -12,6 +12,8 @@
 
 namespace pocsynth::engine {
 
+class RelationResiduals;
+
 using Twist = Eigen::Matrix<double, 6, 1>;
 // At most 6 legs of at most 6 joints (Mechanism enforces both), so every
 // matrix has a small fixed upper size and lives on the stack.
@@ -110,6 +112,14 @@ class LoopKinematics {
   bool Project(JointVector& q,
                LoopState& state,
                int iterations = kNewtonIterations) const;
+  /// The same onto the configurations that also keep the declared relations
+  /// (`relations` of this mechanism): the closure residual and the relation
+  /// residuals together below kClosureTolerance. Without relation rows it is
+  /// Project.
+  bool ProjectKeeping(JointVector& q,
+                      LoopState& state,
+                      const RelationResiduals& relations,
+                      int iterations = kNewtonIterations) const;
   /// The realisation's axes moved to the configuration of `state`.
   std::vector<Axis> MovedAxes(const LoopState& state) const;
 

@@ -93,6 +93,8 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
     out.internal_dof = poc.mobility.internal_dof;
     out.pure = poc.mobility.pure;
     out.finite_decided = poc.mobility.decided;
+    out.leaves_mode = poc.mobility.leaves_mode;
+    out.keeps_relations = poc.mobility.keeps_relations;
     // Mobile at first order: a shaky structure is checked as well.
     if (options.verify_all || (options.verify_mobile && poc.mobility.instantaneous_dof > 0)) {
       const engine::NumericResult numeric = engine::CheckNumerically(mechanism);

@@ -69,6 +69,8 @@ struct AnalysedItem {
   int internal_dof = 0;
   bool pure = false;
   bool finite_decided = true;  ///< engine::FiniteMobility::decided
+  bool leaves_mode = false;    ///< engine::FiniteMobility::leaves_mode
+  bool keeps_relations = true;  ///< engine::FiniteMobility::keeps_relations
   bool numeric_run = false;
   int numeric_dof = 0;
   int numeric_t = 0;

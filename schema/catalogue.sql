@@ -1,4 +1,4 @@
--- pocsynth catalogue schema, version 3 (documented in schema/README.md).
+-- pocsynth catalogue schema, version 4 (documented in schema/README.md).
 -- Version 2: dof, t, r, label and the query key hold the finite mobility
 -- (design.md section 7); the column motion holds its class and the
 -- first-order figures. Version 3: the column actuation holds the valid
@@ -15,7 +15,7 @@ CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
   value NOT NULL
 ) WITHOUT ROWID;
-INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 3);
+INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 4);
 
 -- Base/platform arrangement presets (mechanism-format.md section 4); the id
 -- is the value stored in mechanisms.code.
@@ -138,6 +138,11 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --                               results (numeric check rows; else 0)
 --   bit  18     undecided       the finite analysis could not decide: dof,
 --                               t, r are the first-order figures (v3)
+--   bit  19     leaves mode     the figures are the operation mode that keeps
+--                               the declared relations, which the mechanism
+--                               can leave at this configuration (v4)
+--   bit  20     breaks relations  no motion keeps the declared relations: the
+--                               figures are the mechanism's motion (v4)
 --
 -- actuation, the valid actuation schemes (engine/actuation.h): NULL when not
 -- checked (checked with the numeric check, so never with --verify none);
@@ -232,6 +237,8 @@ SELECT id, leg_ref,
   (motion >> 2) & 1 AS pure,
   CASE WHEN (code >> 26) & 1 THEN (motion >> 17) & 1 END AS compared,
   1 - ((motion >> 18) & 1) AS finite_decided,
+  (motion >> 19) & 1 AS leaves_mode,
+  1 - ((motion >> 20) & 1) AS keeps_relations,
   CASE WHEN actuation IS NULL THEN 'not checked'
        WHEN actuation & 1 THEN 'undecided' ELSE 'decided' END AS actuation_status,
   CASE WHEN actuation & 1 = 0 THEN
@@ -292,6 +299,7 @@ SELECT m.id,
        ns.name AS numeric_status, m.poc_key,
        mc.name AS mobility_class, m.instantaneous_dof, m.instantaneous_t,
        m.instantaneous_r, m.internal_dof, m.pure, m.compared, m.finite_decided,
+       m.leaves_mode, m.keeps_relations,
        m.actuation_status, m.schemes,
        -- "1/1/1": per leg its driven joints, legs joined by '/'.
        CASE WHEN m.best_scheme_mask IS NOT NULL THEN

@@ -240,10 +240,10 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   { CatalogueWriter writer(newer, Options()); }
   {
     Database db(newer);
-    db.Execute("UPDATE meta SET value = 4 WHERE key = 'schema_version'");
+    db.Execute("UPDATE meta SET value = 5 WHERE key = 'schema_version'");
   }
   EXPECT_NE(ErrorMessage([&] { CatalogueWriter writer(newer, Options(true)); })
-                .find("has catalogue schema version 4; this program reads version 3"),
+                .find("has catalogue schema version 5; this program reads version 4"),
             std::string::npos);
 
   // Version 1 stored first-order mobility: refused with the way to rebuild.
@@ -256,7 +256,7 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   const std::string message =
       ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
   EXPECT_NE(message.find("has catalogue schema version 1 (first-order mobility); this program "
-                         "reads version 3: rebuild it with `pocsynth enumerate"),
+                         "reads version 4: rebuild it with `pocsynth enumerate"),
             std::string::npos)
       << message;
   EXPECT_NE(message.find("runs.parameters"), std::string::npos) << message;
@@ -268,9 +268,21 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   }
   const std::string v2 = ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
   EXPECT_NE(v2.find("has catalogue schema version 2 (no actuation schemes); this program reads "
-                    "version 3: rebuild it with `pocsynth enumerate"),
+                    "version 4: rebuild it with `pocsynth enumerate"),
             std::string::npos)
       << v2;
+
+  // Version 3 stored the mechanism's motion where only an operation mode
+  // keeps the declared relations.
+  {
+    Database db(older);
+    db.Execute("UPDATE meta SET value = 3 WHERE key = 'schema_version'");
+  }
+  const std::string v3 = ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
+  EXPECT_NE(v3.find("has catalogue schema version 3 (no operation modes of the declared "
+                    "relations); this program reads version 4: rebuild it"),
+            std::string::npos)
+      << v3;
 
   const std::string text = dir.File("text.db");
   std::ofstream(text) << "plain text, certainly not an SQLite database header at all\n";

@@ -257,29 +257,39 @@ TEST(CatalogRowCodec, ActuationRoundTripsAndTheViewDecodesIt) {
   EXPECT_GT(base, 50);  // the random rows hold base-mounted schemes too
 }
 
-TEST(CatalogRowCodec, UndecidedFiniteMobilityRoundTripsAndTheViewShowsIt) {
+TEST(CatalogRowCodec, UndecidedFiniteMobilityAndModesRoundTripAndTheViewShowsThem) {
   Database db(":memory:");
   ApplySchema(db);
   Statement insert(db, "INSERT INTO mechanisms (id, leg_ref, code, motion) VALUES (?1, 1, ?2, ?3)");
   std::mt19937 random(17);
   std::vector<bool> decided;
+  std::vector<bool> leaves;
+  std::vector<bool> keeps;
   for (int i = 0; i < 200; ++i) {
     MechanismRow row = RandomRow(random);
     row.mobility.instantaneous_dof = row.dof;
     row.mobility.instantaneous_t = row.t;
     row.mobility.instantaneous_r = row.r;
     row.mobility.decided = i % 3 != 0;
+    row.mobility.leaves_mode = i % 5 == 1;
+    row.mobility.keeps_relations = i % 7 != 2;
     MechanismRow back = row;
     back.mobility = {};
     UnpackMotionCode(PackMotionCode(row), back);
     ASSERT_EQ(back.mobility, row.mobility) << "row " << i;
     insert.Bind(1, i).Bind(2, PackMechanismCode(row, row.joints)).Bind(3, PackMotionCode(row)).Run();
     decided.push_back(row.mobility.decided);
+    leaves.push_back(row.mobility.leaves_mode);
+    keeps.push_back(row.mobility.keeps_relations);
   }
-  Statement select(db, "SELECT finite_decided FROM mechanisms_readable ORDER BY id");
-  for (const bool d : decided) {
+  Statement select(db,
+                   "SELECT finite_decided, leaves_mode, keeps_relations FROM mechanisms_readable "
+                   "ORDER BY id");
+  for (std::size_t i = 0; i < decided.size(); ++i) {
     ASSERT_TRUE(select.Step());
-    EXPECT_EQ(select.ColumnInt(0), d ? 1 : 0);
+    EXPECT_EQ(select.ColumnInt(0), decided[i] ? 1 : 0);
+    EXPECT_EQ(select.ColumnInt(1), leaves[i] ? 1 : 0);
+    EXPECT_EQ(select.ColumnInt(2), keeps[i] ? 1 : 0);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/engine_agreement.h"
 #include "engine/mechanism.h"
 #include "engine/mechanism_json.h"
 #include "engine/mobility.h"
@@ -245,6 +246,61 @@ TEST(FiniteMobility, InternalMotionsAreCountedApart) {
   EXPECT_EQ(poc.dof, 6);
   EXPECT_EQ(poc.label, "0");
   EXPECT_EQ(poc.mobility.internal_dof, 6);
+}
+
+// Where the configuration space branches at q0 and only one branch keeps the
+// declared relations, both routes follow that operation mode and say the
+// mechanism can leave it. Expected values by hand: in 3 x R#P_|_P-P-R with a
+// coplanar base every P2 and P3 lies in the base plane (one coplanar class
+// with the three R1), and turning R1 tilts P2 out of it; with R1 held each
+// leg is P-P-P-R, three translations (P4 is not in the plane) and a turn
+// about R5 || P3, and the three R5 directions, in the plane but not
+// parallel, admit no common rotation: 3T, a translation group (pure).
+TEST(FiniteMobility, BothRoutesFollowTheOperationModeOfTheDeclaredRelations) {
+  const Mechanism m(
+      SpecFromTexts(Copies("R#P_|_P-P-R; 1#3; 2_|_4; 3||5", 3), "coplanar", "general"));
+  const PocResult poc = AnalyzePoc(m);
+  const NumericResult numeric = CheckNumerically(m);
+  ASSERT_EQ(numeric.status, NumericStatus::kOk) << numeric.detail;
+  for (const FiniteMobility* mobility : {&poc.mobility, &numeric.finite}) {
+    EXPECT_TRUE(mobility->decided) << mobility->detail;
+    EXPECT_TRUE(mobility->keeps_relations);
+    EXPECT_TRUE(mobility->leaves_mode) << mobility->detail;
+    EXPECT_NE(mobility->detail.find("do not lie in one plane"), std::string::npos)
+        << mobility->detail;
+    EXPECT_TRUE(mobility->pure);
+    EXPECT_EQ(mobility->instantaneous_dof, 5);
+  }
+  EXPECT_EQ(poc.dof, 3);
+  EXPECT_EQ(poc.label, "3T");
+  EXPECT_EQ(numeric.dof, 3);
+  EXPECT_EQ(numeric.label, "3T");
+  EXPECT_TRUE(EnginesAgree(poc, numeric));
+}
+
+TEST(FiniteMobility, WithoutAnOperationModeTheMechanismsMotionStands) {
+  // R4 and R5 of every leg lie in the platform plane (one coplanar class: R5
+  // by the preset, R4 by R4#R5), and a leg's R4 turns out of that plane when
+  // its R5 turns. The configurations that keep the relations are no motion of
+  // their own, so the figures stay the mechanism's (3 DOF, shaky, as the
+  // sampled motion without the relation equations gives) and say so.
+  const Mechanism m(SpecFromTexts(Copies("R*R_|_P||R#R; 1*4; 1_|_5", 3), "concurrent",
+                                  "coplanar"));
+  const PocResult poc = AnalyzePoc(m);
+  const NumericResult numeric = CheckNumerically(m);
+  for (const FiniteMobility* mobility : {&poc.mobility, &numeric.finite}) {
+    EXPECT_TRUE(mobility->decided) << mobility->detail;
+    EXPECT_FALSE(mobility->keeps_relations);
+    EXPECT_FALSE(mobility->leaves_mode);
+    EXPECT_NE(mobility->detail.find("do not lie in one plane"), std::string::npos)
+        << mobility->detail;
+  }
+  EXPECT_EQ(poc.dof, 3);
+  EXPECT_EQ(numeric.dof, 3);
+  EXPECT_FALSE(EnginesComparable(poc, numeric));
+  // A regular configuration has nothing to leave (3-RPS).
+  const Mechanism rps(SpecFromTexts(Copies("R_|_P-S", 3), "coplanar", "general"));
+  EXPECT_FALSE(AnalyzePoc(rps).mobility.leaves_mode);
 }
 
 TEST(FiniteMotion, PathsFollowTheMotionAndKeepTheClosure) {

@@ -1,0 +1,250 @@
+// Equations of the declared relations inside the legs, evaluated with their
+// first derivatives along one joint at a time (forward differentiation of
+// the axis positions and directions).
+#include "engine/relation_residuals.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <utility>
+
+namespace pocsynth::engine {
+
+namespace {
+
+// A vector and its derivative along one joint rate.
+struct Dual3 {
+  Eigen::Vector3d value;
+  Eigen::Vector3d rate;
+};
+struct Dual {
+  double value;
+  double rate;
+};
+
+Dual3 Cross(const Dual3& a, const Dual3& b) {
+  return {a.value.cross(b.value), a.rate.cross(b.value) + a.value.cross(b.rate)};
+}
+Dual Dot(const Dual3& a, const Dual3& b) {
+  return {a.value.dot(b.value), a.rate.dot(b.value) + a.value.dot(b.rate)};
+}
+Dual3 Minus(const Dual3& a, const Dual3& b) { return {a.value - b.value, a.rate - b.rate}; }
+
+}  // namespace
+
+int RelationResiduals::RowsOf(Kind kind) {
+  return kind == Kind::kParallel || kind == Kind::kCoaxial ? 3 : 1;
+}
+
+RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(mechanism) {
+  const Closure& closure = mechanism.closure();
+  const int n = closure.size();
+  leg_of_.resize(n);
+  position_.resize(n);
+  std::vector<char> last(n, 0);
+  for (int leg = 0; leg < mechanism.leg_count(); ++leg) {
+    const int f = mechanism.joint_count(leg);
+    for (int i = 0; i < f; ++i) {
+      const int g = mechanism.Global(leg, i);
+      leg_of_[g] = leg;
+      position_[g] = i;
+      last[g] = i == f - 1;
+    }
+  }
+  // Axes on one body keep their relation: neighbours in a leg share a link,
+  // the first joints sit on the base, the last ones on the platform (once
+  // the loops close, which the closure equations ask).
+  auto together = [&](int a, int b) {
+    if (leg_of_[a] == leg_of_[b]) return std::abs(position_[a] - position_[b]) <= 1;
+    return (position_[a] == 0 && position_[b] == 0) || (last[a] && last[b]);
+  };
+  auto add = [&](Kind kind, int a, int b, int c = -1, int d = -1) {
+    equations_.push_back({kind, a, b, c, d});
+    rows_ += RowsOf(kind);
+  };
+  auto members = [&](auto&& in_class) {
+    std::vector<int> out;
+    for (int j = 0; j < n; ++j) {
+      if (in_class(j)) out.push_back(j);
+    }
+    return out;
+  };
+  auto revolute = [&](int j) { return closure.type(j) == JointType::kRevolute; };
+  // Parallel and coaxial: every member against the class's first one.
+  std::set<int> done_direction;
+  std::set<int> done_line;
+  for (int g = 0; g < n; ++g) {
+    const int direction = closure.DirectionClass(g);
+    if (done_direction.insert(direction).second) {
+      const auto same = members([&](int j) { return closure.DirectionClass(j) == direction; });
+      for (std::size_t m = 1; m < same.size(); ++m) {
+        if (!together(same[0], same[m])) add(Kind::kParallel, same[0], same[m]);
+      }
+    }
+    if (!revolute(g)) continue;
+    const int line = closure.LineClass(g);
+    if (done_line.insert(line).second) {
+      const auto same = members([&](int j) { return revolute(j) && closure.LineClass(j) == line; });
+      for (std::size_t m = 1; m < same.size(); ++m) {
+        if (!together(same[0], same[m])) add(Kind::kCoaxial, same[0], same[m]);
+      }
+    }
+  }
+  // Perpendicular classes: one equation per pair of classes with joints,
+  // none where two joints on one body carry it (the parallel equations pass
+  // it on). A plane normal without a joint is carried by the plane's.
+  for (const auto& [class_a, class_b] : closure.PerpendicularPairs()) {
+    const auto in_a = members([&](int j) { return closure.DirectionClass(j) == class_a; });
+    const auto in_b = members([&](int j) { return closure.DirectionClass(j) == class_b; });
+    if (in_a.empty() || in_b.empty()) continue;
+    bool carried = false;
+    for (int a : in_a) {
+      for (int b : in_b) carried = carried || together(a, b);
+    }
+    if (!carried) add(Kind::kPerpendicular, in_a[0], in_b[0]);
+  }
+  // Common point: every pair of lines meets (not parallel ones: parallel
+  // lines through one point are coaxial, a line class).
+  std::set<int> done_point;
+  std::set<int> done_plane;
+  for (int g = 0; g < n; ++g) {
+    const int point = closure.PointClass(g);
+    if (point < 0 || !done_point.insert(point).second) continue;
+    const auto lines = members([&](int j) { return closure.PointClass(j) == point; });
+    for (std::size_t x = 0; x < lines.size(); ++x) {
+      for (std::size_t y = x + 1; y < lines.size(); ++y) {
+        const int a = lines[x];
+        const int b = lines[y];
+        if (!together(a, b) && !closure.Parallel(a, b)) add(Kind::kMeet, a, b);
+      }
+    }
+  }
+  // Coplanar: the plane of two non-parallel members (two on one body where
+  // there are such), through a line of the class; every other member's
+  // direction lies in it, and every other line passes through it.
+  for (int g = 0; g < n; ++g) {
+    const int plane = closure.PlaneClass(g);
+    if (plane < 0 || !done_plane.insert(plane).second) continue;
+    const auto in_plane = members([&](int j) { return closure.PlaneClass(j) == plane; });
+    int a = -1;
+    int b = -1;
+    for (std::size_t x = 0; x < in_plane.size() && (b < 0 || !together(a, b)); ++x) {
+      for (std::size_t y = x + 1; y < in_plane.size(); ++y) {
+        const int u = in_plane[x];
+        const int v = in_plane[y];
+        if (closure.Parallel(u, v)) continue;
+        if (b < 0 || together(u, v)) {
+          a = u;
+          b = v;
+        }
+        if (together(a, b)) break;
+      }
+    }
+    if (b < 0) continue;  // one direction only: nothing to keep
+    int anchor = revolute(a) ? a : (revolute(b) ? b : -1);
+    for (int j : in_plane) {
+      if (anchor < 0 && revolute(j)) anchor = j;
+    }
+    if (revolute(a) && revolute(b) && !together(a, b)) add(Kind::kMeet, a, b);
+    for (int c : in_plane) {
+      if (c == a || c == b || (together(a, c) && together(b, c))) continue;
+      if (!closure.Parallel(c, a) && !closure.Parallel(c, b)) {
+        add(Kind::kDirectionInPlane, a, b, c);
+      }
+      if (revolute(c) && c != anchor && !together(anchor, c)) {
+        add(Kind::kPointInPlane, a, b, c, anchor);
+      }
+    }
+  }
+}
+
+Eigen::VectorXd RelationResiduals::Residual(const std::vector<Axis>& axes) const {
+  Eigen::VectorXd out(rows_);
+  int row = 0;
+  for (const Equation& e : equations_) {
+    const Axis& a = axes[e.a];
+    const Axis& b = axes[e.b];
+    switch (e.kind) {
+      case Kind::kParallel:
+        out.segment<3>(row) = a.direction.cross(b.direction);
+        break;
+      case Kind::kPerpendicular:
+        out(row) = a.direction.dot(b.direction);
+        break;
+      case Kind::kCoaxial:
+        out.segment<3>(row) = (b.point - a.point).cross(a.direction);
+        break;
+      case Kind::kMeet:
+        out(row) = (b.point - a.point).dot(a.direction.cross(b.direction));
+        break;
+      case Kind::kDirectionInPlane:
+        out(row) = axes[e.c].direction.dot(a.direction.cross(b.direction));
+        break;
+      case Kind::kPointInPlane:
+        out(row) = (axes[e.c].point - axes[e.d].point).dot(a.direction.cross(b.direction));
+        break;
+    }
+    row += RowsOf(e.kind);
+  }
+  return out;
+}
+
+Eigen::MatrixXd RelationResiduals::Jacobian(const std::vector<Axis>& axes,
+                                            const LoopState& state) const {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(rows_, mechanism_.total_joints());
+  int row = 0;
+  for (const Equation& e : equations_) {
+    const int joints[4] = {e.a, e.b, e.c, e.d};
+    // A joint moves the axes after it in its own leg only.
+    for (int leg = 0; leg < mechanism_.leg_count(); ++leg) {
+      int last = -1;
+      for (int j : joints) {
+        if (j >= 0 && leg_of_[j] == leg) last = std::max(last, position_[j]);
+      }
+      for (int i = 0; i < last; ++i) {
+        const Twist& twist = state.twists[leg].col(i);
+        const Eigen::Vector3d w = twist.head<3>();
+        const Eigen::Vector3d v = twist.tail<3>();
+        auto moves = [&](int j) { return leg_of_[j] == leg && position_[j] > i; };
+        auto direction = [&](int j) {
+          const Axis& axis = axes[j];
+          return Dual3{axis.direction,
+                       moves(j) ? Eigen::Vector3d(w.cross(axis.direction)) : Eigen::Vector3d::Zero()};
+        };
+        auto point = [&](int j) {
+          const Axis& axis = axes[j];
+          return Dual3{axis.point,
+                       moves(j) ? Eigen::Vector3d(w.cross(axis.point) + v) : Eigen::Vector3d::Zero()};
+        };
+        const int column = mechanism_.Global(leg, i);
+        switch (e.kind) {
+          case Kind::kParallel:
+            out.block<3, 1>(row, column) = Cross(direction(e.a), direction(e.b)).rate;
+            break;
+          case Kind::kPerpendicular:
+            out(row, column) = Dot(direction(e.a), direction(e.b)).rate;
+            break;
+          case Kind::kCoaxial:
+            out.block<3, 1>(row, column) =
+                Cross(Minus(point(e.b), point(e.a)), direction(e.a)).rate;
+            break;
+          case Kind::kMeet:
+            out(row, column) =
+                Dot(Minus(point(e.b), point(e.a)), Cross(direction(e.a), direction(e.b))).rate;
+            break;
+          case Kind::kDirectionInPlane:
+            out(row, column) = Dot(direction(e.c), Cross(direction(e.a), direction(e.b))).rate;
+            break;
+          case Kind::kPointInPlane:
+            out(row, column) =
+                Dot(Minus(point(e.c), point(e.d)), Cross(direction(e.a), direction(e.b))).rate;
+            break;
+        }
+      }
+    }
+    row += RowsOf(e.kind);
+  }
+  return out;
+}
+
+}  // namespace pocsynth::engine
