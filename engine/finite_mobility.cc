@@ -265,7 +265,6 @@ class LocalDimensionTest {
                      const RelationResiduals* relations = nullptr)
       : kinematics_(kinematics),
         reference_(reference),
-        options_(options),
         relations_(relations),
         radius_(std::clamp(reference.smallest_kept * kRadiusPerSingularValue,
                            kSmallestRadius,
@@ -475,7 +474,6 @@ class LocalDimensionTest {
 
   const LoopKinematics& kinematics_;
   const FirstOrder& reference_;
-  const FiniteOptions& options_;
   const RelationResiduals* relations_;
   const double radius_;
   Random random_;

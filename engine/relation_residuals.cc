@@ -93,7 +93,10 @@ RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(me
   // Perpendicular classes: one equation per pair of classes with joints,
   // none where two joints on one body carry it (the parallel equations pass
   // it on). A plane normal without a joint is carried by the plane's.
-  for (const auto& [class_a, class_b] : closure.PerpendicularPairs()) {
+  for (const auto& classes : closure.PerpendicularPairs()) {
+    // Named copies: a lambda may not capture a structured binding (clang 14).
+    const int class_a = classes.first;
+    const int class_b = classes.second;
     const auto in_a = members([&](int j) { return closure.DirectionClass(j) == class_a; });
     const auto in_b = members([&](int j) { return closure.DirectionClass(j) == class_b; });
     if (in_a.empty() || in_b.empty()) continue;
