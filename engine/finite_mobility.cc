@@ -141,13 +141,10 @@ FirstOrder FirstOrderKeeping(const LoopKinematics& kinematics,
                              const RelationResiduals& relations,
                              const RankRule& rule) {
   const int total = kinematics.total();
-  const int closure_rows = 6 * (kinematics.legs() - 1);
-  Eigen::MatrixXd jacobian(closure_rows + relations.rows(), total);
-  if (closure_rows > 0) jacobian.topRows(closure_rows) = ClosureJacobian(state.twists, total);
-  jacobian.bottomRows(relations.rows()) =
-      relations.Jacobian(kinematics.MovedAxes(state), state);
   FirstOrder out;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(
+      kinematics.KeepingJacobian(state, kinematics.MovedAxes(state), relations),
+      Eigen::ComputeFullV);
   const int rank = DecidedRank(svd.singularValues(), rule, out.clear);
   if (rank > 0) out.smallest_kept = svd.singularValues()(rank - 1);
   out.dof = total - rank;
@@ -569,14 +566,14 @@ namespace {
 FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first,
                        const FiniteOptions& options);
 
-// A sampled motion through the singular q0 broke a declared relation. The
-// configurations that keep the relations (the closure and the relation
-// equations together) are sampled the same way; where they form a piece of
-// the configuration space of their own, an operation mode (at a generic
-// configuration of it the closure alone allows no more motion), the result
-// is that mode's motion and says the mechanism can leave it at q0.
-// Otherwise no motion keeps the relations and `finite` stays the
-// mechanism's.
+// At a shaky or singular q0 the configurations that keep the declared
+// relations (the closure and the relation equations together) are sampled
+// the same way. Where a sampled motion of the closure alone broke a relation
+// and they form a piece of the configuration space of their own, an
+// operation mode, the result is that mode's motion and says the mechanism
+// can leave it at q0; where they are larger than that sampled motion, the
+// sample missed them and the result is theirs. Otherwise `finite` stays the
+// closure's sampled motion.
 void FollowOperationMode(const LoopKinematics& kinematics, const FirstOrder& first,
                          const FiniteOptions& options, FiniteMobility& finite) {
   const RelationResiduals relations(kinematics.mechanism());

@@ -193,7 +193,6 @@ bool LoopKinematics::ProjectKeeping(JointVector& q,
   if (relations.empty()) return Project(q, state, iterations);
   const int closure_rows = 6 * (legs() - 1);
   Eigen::VectorXd e(closure_rows + relations.rows());
-  Eigen::MatrixXd jacobian(e.size(), total());
   auto stack = [&] {
     const std::vector<Axis> axes = MovedAxes(state);
     if (closure_rows > 0) e.head(closure_rows) = Residual(state);
@@ -206,16 +205,24 @@ bool LoopKinematics::ProjectKeeping(JointVector& q,
     const double norm = e.norm();
     if (norm < kClosureTolerance) return true;
     if (!(norm < 1.0)) return false;  // diverging, or not a number
-    if (closure_rows > 0) jacobian.topRows(closure_rows) = ClosureJacobian(state.twists, total());
-    jacobian.bottomRows(relations.rows()) = relations.Jacobian(axes, state);
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> decomposition;
     decomposition.setThreshold(kNewtonCut);
-    decomposition.compute(jacobian);
+    decomposition.compute(KeepingJacobian(state, axes, relations));
     q -= decomposition.solve(e);
     Evaluate(q, state);
   }
   stack();
   return e.norm() < kClosureTolerance;
+}
+
+Eigen::MatrixXd LoopKinematics::KeepingJacobian(const LoopState& state,
+                                                const std::vector<Axis>& axes,
+                                                const RelationResiduals& relations) const {
+  const int closure_rows = 6 * (legs() - 1);
+  Eigen::MatrixXd jacobian(closure_rows + relations.rows(), total());
+  if (closure_rows > 0) jacobian.topRows(closure_rows) = ClosureJacobian(state.twists, total());
+  jacobian.bottomRows(relations.rows()) = relations.Jacobian(axes, state);
+  return jacobian;
 }
 
 std::vector<Axis> LoopKinematics::MovedAxes(const LoopState& state) const {

@@ -120,6 +120,12 @@ class LoopKinematics {
                       LoopState& state,
                       const RelationResiduals& relations,
                       int iterations = kNewtonIterations) const;
+  /// The closure Jacobian of `state` stacked on the relations' Jacobian
+  /// there (`axes` = MovedAxes(state)): the first order of the closure and
+  /// the relations together.
+  Eigen::MatrixXd KeepingJacobian(const LoopState& state,
+                                  const std::vector<Axis>& axes,
+                                  const RelationResiduals& relations) const;
   /// The realisation's axes moved to the configuration of `state`.
   std::vector<Axis> MovedAxes(const LoopState& state) const;
 

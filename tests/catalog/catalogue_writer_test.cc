@@ -7,10 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "catalog/catalogue_reader.h"
@@ -261,28 +263,24 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
       << message;
   EXPECT_NE(message.find("runs.parameters"), std::string::npos) << message;
 
-  // Version 2 stored no actuation: refused the same way.
-  {
-    Database db(older);
-    db.Execute("UPDATE meta SET value = 2 WHERE key = 'schema_version'");
+  // Version 2 stored no actuation, version 3 the mechanism's motion where
+  // only an operation mode keeps the declared relations: refused the same
+  // way, each with what it lacks.
+  const std::pair<int, const char*> older_versions[] = {
+      {2, "no actuation schemes"}, {3, "no operation modes of the declared relations"}};
+  for (const auto& [version, what] : older_versions) {
+    {
+      Database db(older);
+      db.Execute(fmt::format("UPDATE meta SET value = {} WHERE key = 'schema_version'", version));
+    }
+    const std::string refused =
+        ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
+    EXPECT_NE(refused.find(fmt::format("has catalogue schema version {} ({}); this program reads "
+                                       "version 4: rebuild it with `pocsynth enumerate",
+                                       version, what)),
+              std::string::npos)
+        << refused;
   }
-  const std::string v2 = ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
-  EXPECT_NE(v2.find("has catalogue schema version 2 (no actuation schemes); this program reads "
-                    "version 4: rebuild it with `pocsynth enumerate"),
-            std::string::npos)
-      << v2;
-
-  // Version 3 stored the mechanism's motion where only an operation mode
-  // keeps the declared relations.
-  {
-    Database db(older);
-    db.Execute("UPDATE meta SET value = 3 WHERE key = 'schema_version'");
-  }
-  const std::string v3 = ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
-  EXPECT_NE(v3.find("has catalogue schema version 3 (no operation modes of the declared "
-                    "relations); this program reads version 4: rebuild it"),
-            std::string::npos)
-      << v3;
 
   const std::string text = dir.File("text.db");
   std::ofstream(text) << "plain text, certainly not an SQLite database header at all\n";
