@@ -310,7 +310,6 @@ class LocalDimensionTest {
       return large[a].distance > large[b].distance;
     });
     std::vector<FirstOrder> landing;
-    std::vector<bool> keeps;
     for (int i = 0; i < std::min<int>(2, static_cast<int>(order.size())); ++i) {
       LoopState state;
       JointVector q = large[order[i]].q;
@@ -323,27 +322,23 @@ class LocalDimensionTest {
         detail_ = "the rank at a nearby configuration is unclear";
         return Undecided(out);
       }
-      if (relations_ != nullptr) {
-        keeps.push_back(true);
-        continue;
-      }
+      if (relations_ != nullptr) continue;  // kept by construction
       const std::string broken =
           FindViolatedRelation(kinematics_.mechanism().closure(),
                                kinematics_.MovedAxes(state),
                                kWalkRelationTolerance);
-      keeps.push_back(broken.empty());
       if (!broken.empty() && out.keeps_relations) {
         out.keeps_relations = false;
         out.detail = fmt::format("{} at a nearby configuration", broken);
       }
     }
-    // Follow a motion that keeps the declared relations where one was met.
+    // The largest component reached: the closure's own motion. Which motion
+    // keeps the declared relations is FollowOperationMode's question (a
+    // landing that happens to keep them may sit on a thinner part of a
+    // larger motion).
     int chosen = -1;
     for (int i = 0; i < static_cast<int>(landing.size()); ++i) {
-      const bool better =
-          chosen < 0 || (keeps[i] && !keeps[chosen]) ||
-          (keeps[i] == keeps[chosen] && landing[i].dof > landing[chosen].dof);
-      if (better) chosen = i;
+      if (chosen < 0 || landing[i].dof > landing[chosen].dof) chosen = i;
     }
     const FirstOrder& at = landing[chosen];
     chosen_ = chosen;

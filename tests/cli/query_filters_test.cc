@@ -416,11 +416,11 @@ TEST_F(QueryFiltersTest, QueryAndAnalyzeUseTheSameVerdictWords) {
   EXPECT_EQ(checked["engines not compared"], 2);  // no generic geometry
   // query's own text: no DISAGREE where the engines were not compared. Two
   // rows of this catalogue are a known disagreement, listed here so that any
-  // other fails: at a regular configuration with internal motions that break
-  // a coplanar class (the POC route: 4 DOF, 1T and 3 internal, the motion
-  // does not keep the relations), the numeric route's local dimension test
-  // on its own realisation finds one tangent direction and follows the 1T
-  // operation mode of the relations (issue 11 note).
+  // other fails. Their local dimension test depends on the realisation: of
+  // 12 realisations, 10 find 3 DOF (singular, 3T nearby, the motion does not
+  // keep the relations), one 4 (regular, 1T and 3 internal) and one a single
+  // tangent direction (then the 1T mode of the relations). The POC route's
+  // realisation gives the 4, the numeric route's the 1 (issue 11 note).
   const auto plain = RunPocsynth("query --all --db " + ShellQuote(Db()));
   ASSERT_EQ(plain.status, 0);
   const std::set<std::string> known = {
