@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <set>
 #include <utility>
 
 namespace pocsynth::engine {
@@ -71,11 +70,18 @@ RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(me
   };
   auto revolute = [&](int j) { return closure.type(j) == JointType::kRevolute; };
   // Parallel and coaxial: every member against the class's first one.
-  std::set<int> done_direction;
-  std::set<int> done_line;
+  // First time a class is met (class ids are joint or node indices); flags,
+  // not sets: this runs on every mobile candidate of an enumeration.
+  std::vector<char> done_direction(closure.DirectionNodeCount(), 0);
+  std::vector<char> done_line(n, 0);
+  auto first_time = [](std::vector<char>& done, int id) {
+    if (done[id]) return false;
+    done[id] = 1;
+    return true;
+  };
   for (int g = 0; g < n; ++g) {
     const int direction = closure.DirectionClass(g);
-    if (done_direction.insert(direction).second) {
+    if (first_time(done_direction, direction)) {
       const auto same = members([&](int j) { return closure.DirectionClass(j) == direction; });
       for (std::size_t m = 1; m < same.size(); ++m) {
         if (!together(same[0], same[m])) add(Kind::kParallel, same[0], same[m]);
@@ -83,7 +89,7 @@ RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(me
     }
     if (!revolute(g)) continue;
     const int line = closure.LineClass(g);
-    if (done_line.insert(line).second) {
+    if (first_time(done_line, line)) {
       const auto same = members([&](int j) { return revolute(j) && closure.LineClass(j) == line; });
       for (std::size_t m = 1; m < same.size(); ++m) {
         if (!together(same[0], same[m])) add(Kind::kCoaxial, same[0], same[m]);
@@ -108,11 +114,11 @@ RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(me
   }
   // Common point: every pair of lines meets (not parallel ones: parallel
   // lines through one point are coaxial, a line class).
-  std::set<int> done_point;
-  std::set<int> done_plane;
+  std::vector<char> done_point(n, 0);
+  std::vector<char> done_plane(n, 0);
   for (int g = 0; g < n; ++g) {
     const int point = closure.PointClass(g);
-    if (point < 0 || !done_point.insert(point).second) continue;
+    if (point < 0 || !first_time(done_point, point)) continue;
     const auto lines = members([&](int j) { return closure.PointClass(j) == point; });
     for (std::size_t x = 0; x < lines.size(); ++x) {
       for (std::size_t y = x + 1; y < lines.size(); ++y) {
@@ -127,7 +133,7 @@ RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(me
   // direction lies in it, and every other line passes through it.
   for (int g = 0; g < n; ++g) {
     const int plane = closure.PlaneClass(g);
-    if (plane < 0 || !done_plane.insert(plane).second) continue;
+    if (plane < 0 || !first_time(done_plane, plane)) continue;
     const auto in_plane = members([&](int j) { return closure.PlaneClass(j) == plane; });
     int a = -1;
     int b = -1;
