@@ -1,7 +1,9 @@
 # enumerate: leg generator, mechanism sources, per-item analysis and the
 # oneTBB pipeline. Uses engine; knows nothing of SQLite.
 add_library(pocsynth_enumerate
+  leg_check.cc
   leg_generator.cc
+  leg_keeping.cc
   shard_plan.cc
   mechanism_source.cc
   mechanism_analysis.cc

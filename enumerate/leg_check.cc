@@ -1,0 +1,520 @@
+// ---------------------------------------------------------------------------
+// Canonical form
+// ---------------------------------------------------------------------------
+// The closed matrix is the leg's identity, but some geometries have two
+// closed matrices: a coplanar class that holds in every geometry (R#P is
+// R-P), a class implied by the other relations, and two lines that meet,
+// which may be written as a two-line common point (R*R) or a two-line plane
+// (R#R). Only one is emitted: the one without the implied class, and for
+// lone intersections the labelling with * at the first pair.
+#include "enumerate/leg_check.h"
+
+#include <algorithm>
+#include <optional>
+#include <set>
+#include <utility>
+
+#include <Eigen/Core>
+#include <fmt/format.h>
+
+#include "engine/direction_realisation.h"
+#include "engine/error.h"
+#include "engine/geometric_realisation.h"
+#include "engine/leg_closure.h"
+#include "engine/leg_poc.h"
+#include "engine/mechanism.h"
+#include "engine/mobility.h"
+#include "engine/subspace.h"
+#include "engine/union_find.h"
+#include "enumerate/leg_keeping.h"
+
+namespace pocsynth::enumerate {
+
+using engine::Closure;
+using engine::JointType;
+using engine::Relation;
+using engine::TopologyMatrix;
+using engine::kMaxLegJoints;
+using keeping_rules::Carrier;
+using keeping_rules::ClassInfo;
+using keeping_rules::Classes;
+using keeping_rules::IsRevolute;
+using keeping_rules::IsVacuousPlane;
+using keeping_rules::JointList;
+using keeping_rules::Member;
+
+namespace leg_validity {
+
+Closure CloseMatrix(const TopologyMatrix& matrix) {
+  static const std::string kWhere = "leg";
+  static const std::vector<std::string> kNames = {"joint 1", "joint 2", "joint 3",
+                                                  "joint 4", "joint 5", "joint 6"};
+  const int f = static_cast<int>(matrix.size());
+  std::vector<JointType> types;
+  for (int i = 0; i < f; ++i) {
+    types.push_back(matrix[i][i] == engine::kRevoluteCode ? JointType::kRevolute
+                                                          : JointType::kPrismatic);
+  }
+  Closure closure(std::move(types), std::vector<std::string>(kNames.begin(), kNames.begin() + f));
+  for (int i = 0; i < f; ++i) {
+    for (int j = i + 1; j < f; ++j) {
+      if (matrix[i][j] != 0) closure.Add(i, j, static_cast<Relation>(matrix[i][j]), kWhere);
+    }
+  }
+  closure.Finalize();
+  return closure;
+}
+
+}  // namespace leg_validity
+
+using leg_validity::CloseMatrix;
+using leg_validity::Evaluation;
+
+const char* LegStatusName(LegStatus status) {
+  switch (status) {
+    case LegStatus::kValid: return "valid";
+    case LegStatus::kMalformed: return "malformed";
+    case LegStatus::kInconsistent: return "inconsistent";
+    case LegStatus::kNotClosed: return "not-closed";
+    case LegStatus::kNotKeepable: return "not-keepable";
+    case LegStatus::kAmbiguous: return "ambiguous";
+    case LegStatus::kDegenerate: return "degenerate";
+    case LegStatus::kLocked: return "locked";
+    case LegStatus::kNotCanonical: return "not-canonical";
+  }
+  return "?";
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------
+// Lock of the held-orientation motion (see the file comment).
+// ---------------------------------------------------------------------------
+
+// The revolute joints that cannot move while the platform keeps its
+// orientation, in order. `direction[node]`: a generic realisation of the
+// closure's direction nodes, where a rank is the rank of every geometry.
+std::vector<int> LockedJoints(const Closure& c, const std::vector<Eigen::Vector3d>& direction) {
+  std::vector<int> revolutes;
+  for (int k = 0; k < c.size(); ++k) {
+    if (IsRevolute(c, k)) revolutes.push_back(k);
+  }
+  std::vector<int> locked;
+  const int m = static_cast<int>(revolutes.size());
+  if (m == 0) return locked;
+  auto same = [&](int i, int j) { return c.Parallel(revolutes[i], revolutes[j]); };
+  std::vector<Eigen::Vector3d> all;
+  for (int k : revolutes) all.push_back(direction[k]);
+  const int rank = engine::Subspace3::Span(all).dim();
+  for (int i = 0; i < m; ++i) {
+    const bool in_run = m > 1 && (same(i, (i + 1) % m) || same(i, (i + m - 1) % m));
+    if (in_run) continue;
+    std::vector<Eigen::Vector3d> others;
+    for (int j = 0; j < m; ++j) {
+      if (j != i) others.push_back(direction[revolutes[j]]);
+    }
+    if (rank < 3 || engine::Subspace3::Span(others).dim() < 3) locked.push_back(revolutes[i]);
+  }
+  return locked;
+}
+
+// Whether joints added after a leg with locked joints can free them. Every
+// orientation-kept relation needs the revolutes the way round (where added
+// joints stand) parallel to one of `round_directions` (direction nodes), so
+// added revolutes bring no other direction; a locked joint that is not the
+// first or the last revolute keeps its neighbours round the loop and stays a
+// lone one, and it stays locked unless those directions raise the ranks of
+// the lock test.
+bool LockMayBeFreed(const Closure& c, const std::vector<Eigen::Vector3d>& direction,
+                    const std::vector<int>& locked, const std::vector<int>& round_directions) {
+  int first = -1, last = -1;
+  for (int k = 0; k < c.size(); ++k) {
+    if (!IsRevolute(c, k)) continue;
+    if (first < 0) first = k;
+    last = k;
+  }
+  std::vector<Eigen::Vector3d> added;
+  for (int node : round_directions) added.push_back(direction[node]);
+  for (int k : locked) {
+    if (k == first || k == last) continue;
+    std::vector<Eigen::Vector3d> all = added, others = added;
+    for (int j = 0; j < c.size(); ++j) {
+      if (!IsRevolute(c, j)) continue;
+      all.push_back(direction[j]);
+      if (j != k) others.push_back(direction[j]);
+    }
+    if (engine::Subspace3::Span(all).dim() < 3 || engine::Subspace3::Span(others).dim() < 3) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// Degeneracy that needs no realisation: more twists than the dimension of a
+// linear space that holds them all. R = (u, p x u), P = (0, u).
+//  - coaxial R: one twist; parallel P: one direction;
+//  - P: 3 translations; P normal to one direction: 2;
+//  - R parallel to u and P normal to u: (u, w), w _|_ u: 3;
+//  - R parallel to u and any P: (a u, anything): 4;
+//  - R through one point X: (u, X x u): 3;
+//  - R in one plane (normal n): (u, a n), u in the plane: 3; with P parallel
+//    to the plane: 5.
+// A shortcut only: the realisation decides every other case.
+// ---------------------------------------------------------------------------
+std::string ObviousDegeneracy(const Closure& c) {
+  const int f = c.size();
+  std::vector<int> revolutes, prismatics;
+  for (int k = 0; k < f; ++k) (IsRevolute(c, k) ? revolutes : prismatics).push_back(k);
+  for (std::size_t i = 0; i < revolutes.size(); ++i) {
+    for (std::size_t j = i + 1; j < revolutes.size(); ++j) {
+      if (c.Coaxial(revolutes[i], revolutes[j])) {
+        return fmt::format("joints {} and {} are coaxial revolutes", revolutes[i] + 1, revolutes[j] + 1);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < prismatics.size(); ++i) {
+    for (std::size_t j = i + 1; j < prismatics.size(); ++j) {
+      if (c.Parallel(prismatics[i], prismatics[j])) {
+        return fmt::format("joints {} and {} are parallel prismatics", prismatics[i] + 1,
+                           prismatics[j] + 1);
+      }
+    }
+  }
+  const int p = static_cast<int>(prismatics.size());
+  if (p > 3) return fmt::format("{} prismatic joints", p);
+  for (int w = 0; w < c.DirectionNodeCount(); ++w) {
+    if (c.DirectionOfNode(w) != w) continue;
+    int parallel_r = 0, normal_p = 0;
+    for (int k : revolutes) parallel_r += c.Parallel(k, w);
+    for (int k : prismatics) normal_p += c.Perpendicular(k, w);
+    if (normal_p > 2) return fmt::format("{} prismatic joints normal to one direction", normal_p);
+    if (parallel_r + normal_p > 3) {
+      return fmt::format("{} parallel revolutes and {} prismatics normal to them", parallel_r,
+                         normal_p);
+    }
+    if (parallel_r > 0 && parallel_r + p > 4) {
+      return fmt::format("{} parallel revolutes and {} prismatics", parallel_r, p);
+    }
+  }
+  for (bool point : {true, false}) {
+    for (int id = 0; id < f; ++id) {
+      int lines = 0, in_plane_p = 0;
+      for (int k = 0; k < f; ++k) {
+        const int cls = point ? c.PointClass(k) : c.PlaneClass(k);
+        if (cls != id) continue;
+        if (IsRevolute(c, k)) {
+          ++lines;  // coaxial revolutes returned above: one line each
+        } else {
+          ++in_plane_p;
+        }
+      }
+      if (lines > 3) return fmt::format("{} revolutes through one {}", lines, point ? "point" : "plane");
+      if (!point && lines + in_plane_p > 5) return "more than 5 axes in one plane";
+    }
+  }
+  return {};
+}
+
+// ---------------------------------------------------------------------------
+// Canonical form.
+// ---------------------------------------------------------------------------
+
+// A matrix closes to itself and its closure does not contradict itself.
+bool ClosesToItself(const TopologyMatrix& matrix) {
+  try {
+    return engine::ClosedMatrix(CloseMatrix(matrix)) == matrix;
+  } catch (const InvalidMechanism&) {
+    return false;
+  }
+}
+
+// Two lines that meet, and nothing else, can be written as a common point
+// (a two-line * class) or as a plane (a two-line # class, no P member). An
+// axis is in at most one class of each kind, so the lone intersections of a
+// leg form paths and cycles whose labels alternate, and each connected group
+// can be flipped as a whole when the flipped matrix is closed too. The
+// canonical form has a * at the group's first pair. Returns the first group
+// that is not in canonical form, as text; empty when canonical.
+std::string NonCanonicalIntersection(const Closure& c, const TopologyMatrix& matrix) {
+  const int f = c.size();
+  struct Lone {
+    std::vector<int> joints;
+    bool point;
+    std::pair<int, int> first_pair;  // first pair of members on different lines
+  };
+  std::vector<Lone> lones;
+  for (bool point : {true, false}) {
+    for (const ClassInfo& info : Classes(c, point)) {
+      if (info.line_representatives.size() != 2) continue;
+      if (!point && (info.has_prismatic ||
+                     c.Parallel(info.line_representatives[0], info.line_representatives[1]))) {
+        continue;
+      }
+      Lone lone{{}, point, {f, f}};
+      for (const Member& m : info.members) lone.joints.push_back(m.joint);
+      for (int i : lone.joints) {
+        for (int j : lone.joints) {
+          if (i < j && !c.Coaxial(i, j)) lone.first_pair = std::min(lone.first_pair, {i, j});
+        }
+      }
+      lones.push_back(std::move(lone));
+    }
+  }
+  if (lones.empty()) return {};
+  // Groups: lone classes that share a line.
+  const int count = static_cast<int>(lones.size());
+  engine::UnionFind groups(count);
+  for (int x = 0; x < count; ++x) {
+    for (int y = x + 1; y < count; ++y) {
+      for (int i : lones[x].joints) {
+        for (int j : lones[y].joints) {
+          if (c.LineClass(i) == c.LineClass(j)) groups.Union(x, y);
+        }
+      }
+    }
+  }
+  for (int root = 0; root < count; ++root) {
+    if (groups.Find(root) != root) continue;
+    int first = -1;
+    for (int x = 0; x < count; ++x) {
+      if (groups.Find(x) == root && (first < 0 || lones[x].first_pair < lones[first].first_pair)) {
+        first = x;
+      }
+    }
+    if (lones[first].point) continue;
+    TopologyMatrix flipped = matrix;
+    for (int x = 0; x < count; ++x) {
+      if (groups.Find(x) != root) continue;
+      const int from = static_cast<int>(lones[x].point ? Relation::kCommonPoint : Relation::kCoplanar);
+      const int to = static_cast<int>(lones[x].point ? Relation::kCoplanar : Relation::kCommonPoint);
+      for (int i : lones[x].joints) {
+        for (int j : lones[x].joints) {
+          if (i != j && flipped[i][j] == from) flipped[i][j] = to;
+        }
+      }
+    }
+    if (ClosesToItself(flipped)) {
+      return fmt::format("the intersection {}#{} is written {}*{} in the canonical form",
+                         lones[first].first_pair.first + 1, lones[first].first_pair.second + 1,
+                         lones[first].first_pair.first + 1, lones[first].first_pair.second + 1);
+    }
+  }
+  return {};
+}
+
+// A common-point or coplanar class that the other relations already imply,
+// though the closure does not derive it (a relation that holds in every
+// realisation of the rest): the matrix without its codes is closed, has a
+// generic realisation, and that realisation satisfies the class. Then both
+// matrices describe the same geometry and only the smaller one is emitted.
+// Vacuous coplanar classes are the simplest case. Returns the class as text;
+// empty when none.
+std::string RedundantClass(const Closure& c, const TopologyMatrix& matrix) {
+  for (bool point : {true, false}) {
+    const int code = static_cast<int>(point ? Relation::kCommonPoint : Relation::kCoplanar);
+    for (const ClassInfo& info : Classes(c, point)) {
+      if (info.members.size() < 2) continue;
+      TopologyMatrix without = matrix;
+      bool shown = false;
+      for (const Member& a : info.members) {
+        for (const Member& b : info.members) {
+          if (a.joint != b.joint && without[a.joint][b.joint] == code) {
+            without[a.joint][b.joint] = 0;
+            shown = true;
+          }
+        }
+      }
+      if (!shown || !ClosesToItself(without)) continue;
+      try {
+        engine::MechanismSpec spec;
+        spec.legs.push_back(engine::LegFromMatrix(without, "leg"));
+        const engine::Mechanism rest(std::move(spec));
+        const engine::Realisation realisation = engine::RealiseGeometry(rest, engine::kDefaultPocSeed);
+        if (!realisation.generic) continue;
+        if (engine::FindViolatedRelation(c, realisation.axes, engine::kRealisationTolerance).empty()) {
+          return fmt::format("the {} class of {} follows from the other relations",
+                             point ? "common-point" : "coplanar", JointList(info.members));
+        }
+      } catch (const InvalidMechanism&) {
+      }
+    }
+  }
+  return {};
+}
+
+// ---------------------------------------------------------------------------
+// The predicate, in stages the generator can stop between.
+// ---------------------------------------------------------------------------
+
+bool WellFormed(const TopologyMatrix& matrix, std::string* detail) {
+  const int f = static_cast<int>(matrix.size());
+  if (f < 1 || f > kMaxLegJoints) {
+    *detail = fmt::format("{} joints, expected 1..{}", f, kMaxLegJoints);
+    return false;
+  }
+  for (int i = 0; i < f; ++i) {
+    if (static_cast<int>(matrix[i].size()) != f) {
+      *detail = fmt::format("row {} has {} entries, expected {}", i + 1, matrix[i].size(), f);
+      return false;
+    }
+  }
+  for (int i = 0; i < f; ++i) {
+    const int diagonal = matrix[i][i];
+    if (diagonal != engine::kRevoluteCode && diagonal != engine::kPrismaticCode) {
+      *detail = fmt::format("row {}, column {}: joint code {} is neither 8 (R) nor 9 (P)", i + 1,
+                            i + 1, diagonal);
+      return false;
+    }
+    for (int j = 0; j < f; ++j) {
+      if (i == j) continue;
+      if (matrix[i][j] < 0 || matrix[i][j] > 5 || matrix[i][j] != matrix[j][i]) {
+        *detail = fmt::format("row {}, column {}: code {} is not a symmetric 0..5", i + 1, j + 1,
+                              matrix[i][j]);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+namespace leg_validity {
+
+// Runs the checks; the first that fails is reported. `extendable` is set
+// when the checks that the first k joints of every valid leg pass have
+// passed (closed, consistent, pairwise relations keepable, non-degenerate,
+// no lock that later joints cannot free). With `need_extendable` false (the
+// last joint count of a run, and CheckLeg) the costlier geometric checks are
+// skipped once the matrix is known to fail anyway.
+Evaluation Evaluate(const TopologyMatrix& matrix, bool need_extendable) {
+  Evaluation out;
+  LegCheck& check = out.check;
+  auto fail = [&out](LegStatus status, std::string detail) {
+    out.check.status = status;
+    out.check.detail = std::move(detail);
+    return out;
+  };
+  std::string detail;
+  if (!WellFormed(matrix, &detail)) return fail(LegStatus::kMalformed, detail);
+  const int f = static_cast<int>(matrix.size());
+  std::optional<Closure> closure;
+  try {
+    closure.emplace(CloseMatrix(matrix));
+  } catch (const InvalidMechanism& e) {
+    return fail(LegStatus::kInconsistent, e.what());
+  }
+  if (engine::ClosedMatrix(*closure) != matrix) {
+    return fail(LegStatus::kNotClosed, "its closure shows other codes");
+  }
+  if (!keeping_rules::PrefixPairsKeepable(*closure)) {
+    return fail(LegStatus::kNotKeepable, "a relation of two directions or lines is lost");
+  }
+  if (std::string degenerate = ObviousDegeneracy(*closure); !degenerate.empty()) {
+    return fail(LegStatus::kDegenerate, degenerate);
+  }
+
+  // Class relations (common point, coplanar) are decided on the whole leg
+  // only: a later joint can make a joint between two members a fixer through
+  // a relation this block does not show (R_|_R*R||P; 1#3; 2_|_4: R2 _|_ R3
+  // follows from P4), so a class lost here may be kept in a longer leg.
+  std::vector<int> round_directions;
+  const KeepingResult keeping = keeping_rules::Classify(*closure, &round_directions);
+  std::optional<LegCheck> rejected;  // a failure that does not stop extension
+  auto reject = [&rejected](LegStatus status, std::string text) {
+    if (!rejected) rejected = LegCheck{status, false, std::move(text)};
+  };
+  if (keeping.keeping == Keeping::kLost) {
+    reject(LegStatus::kNotKeepable, fmt::format("{} is lost when the leg moves", keeping.relation));
+  }
+  // The lock needs directions only.
+  bool lock_may_be_freed = true;
+  if (keeping.keeping == Keeping::kOrientation) {
+    try {
+      const std::vector<Eigen::Vector3d> direction =
+          engine::RealiseDirections(*closure, engine::kDefaultPocSeed).node;
+      const std::vector<int> locked = LockedJoints(*closure, direction);
+      if (!locked.empty()) {
+        lock_may_be_freed = LockMayBeFreed(*closure, direction, locked, round_directions);
+        reject(LegStatus::kLocked,
+               fmt::format("{} holds only while the platform keeps its orientation, and then "
+                           "joint {} cannot move",
+                           keeping.relation, locked.front() + 1));
+      }
+    } catch (const InvalidMechanism& e) {
+      return fail(LegStatus::kInconsistent, e.what());
+    }
+  }
+  for (const ClassInfo& info : Classes(*closure, /*point=*/false)) {
+    if (!info.members.empty() && IsVacuousPlane(info)) {
+      reject(LegStatus::kNotCanonical, fmt::format("the coplanar class of {} holds in every geometry",
+                                                   JointList(info.members)));
+    }
+  }
+  const bool may_extend = need_extendable && f < kMaxLegJoints && lock_may_be_freed;
+  if (rejected && !may_extend) {
+    check = *rejected;
+    return out;
+  }
+
+  // Rank: the leg's POC space at a generic realisation, exactly as
+  // AnalyzePoc computes it (same seed, same function).
+  engine::MechanismSpec one_leg;
+  one_leg.legs.push_back(engine::LegFromMatrix(matrix, "leg"));
+  engine::Realisation realisation;
+  std::optional<engine::Mechanism> mechanism;
+  try {
+    mechanism.emplace(std::move(one_leg));
+    realisation = engine::RealiseGeometry(*mechanism, engine::kDefaultPocSeed);
+  } catch (const InvalidMechanism& e) {
+    return fail(LegStatus::kInconsistent, e.what());
+  }
+  const engine::LegPoc poc = engine::ComputeLegPoc(mechanism->closure(), 0, f, realisation.axes);
+  if (poc.space.dim() < f) {
+    return fail(LegStatus::kDegenerate, fmt::format("rank {} below {} joints", poc.space.dim(), f));
+  }
+  out.extendable = may_extend;
+  if (rejected) {
+    check = *rejected;
+    return out;
+  }
+  if (!realisation.generic) {
+    return fail(LegStatus::kAmbiguous,
+                fmt::format("in every realisation {}, which the closure does not state",
+                            realisation.non_generic));
+  }
+  if (std::string lone = NonCanonicalIntersection(*closure, matrix); !lone.empty()) {
+    return fail(LegStatus::kNotCanonical, lone);
+  }
+  if (std::string redundant = RedundantClass(*closure, matrix); !redundant.empty()) {
+    return fail(LegStatus::kNotCanonical, redundant);
+  }
+  check.status = LegStatus::kValid;
+  check.leg_invariant = keeping.keeping == Keeping::kLegInvariant;
+  return out;
+}
+
+}  // namespace leg_validity
+
+using leg_validity::Evaluate;
+
+LegCheck CheckLeg(const TopologyMatrix& matrix) { return Evaluate(matrix, false).check; }
+
+std::string ImpliedClass(const TopologyMatrix& matrix) {
+  std::string detail;
+  if (!WellFormed(matrix, &detail)) return {};
+  try {
+    return RedundantClass(CloseMatrix(matrix), matrix);
+  } catch (const InvalidMechanism&) {
+    return {};
+  }
+}
+
+bool IsValidLeg(const TopologyMatrix& matrix, bool* leg_invariant) {
+  const LegCheck check = CheckLeg(matrix);
+  if (leg_invariant != nullptr) *leg_invariant = check.leg_invariant;
+  return check.status == LegStatus::kValid;
+}
+
+}  // namespace pocsynth::enumerate

@@ -1,0 +1,333 @@
+// Leg generator: the invariance rules of relations under the leg's motion,
+// the validity predicate, and the joint-by-joint enumeration.
+//
+// ---------------------------------------------------------------------------
+// Which relations a moving leg keeps (design.md section 3)
+// ---------------------------------------------------------------------------
+// Joint k (0-based) has its axis on links k and k+1 (link 0 the base, link f
+// the platform). Take two axes a < b. Joint a's own motion turns everything
+// beyond it about a's axis, joint b's motion does not move b's axis, so
+// neither changes a relation between a and b: only the intermediate joints
+// a+1..b-1 do. Neighbours (b = a+1) have none and keep every relation.
+//
+// In product-of-exponentials form with home twists, b seen from a's link is
+// e_1(q_1)...e_m(q_m) b, the e_i the intermediate joints, and the relation
+// holds for all q iff Rel(a, e_1...e_m b) does:
+//  - if e_1 fixes what the relation needs of a, Rel(a, e_1 X) =
+//    Rel(e_1^-1 a, X) = Rel(a, X): drop e_1; the same for e_m and b;
+//  - a joint that fixes the relation's common object (the common direction,
+//    line, point or plane) keeps it wherever it stands between;
+//  - anything else breaks it on generic geometry: a rotation about w keeps
+//    the angle between x and y iff w || x or w || y (x.Ry is constant in the
+//    angle only then), a translation moves every point, and every line not
+//    parallel to it. And once a joint that fixes neither end nor the object
+//    has acted, no later joint can undo it for every value of its angle.
+// So the intermediate joints must read  A* O* B*: first joints that fix a,
+// then joints that fix the object, then joints that fix b. For a class
+// (several members) A means "fixes every member before it", B "fixes every
+// member after it", and the joints checked are all those strictly between
+// the first and the last member, members included (KeptAlong below).
+//
+// What a joint fixes (R: rotation about its line; P: translation along it):
+//  - a direction u: every P; an R parallel to u;
+//  - a line L: an R coaxial with L; a P parallel to L;
+//  - a point X: an R whose line passes through X (in X's common-point class);
+//  - a plane: an R normal to it; a P parallel to it.
+// The rules for each relation of the closure, i < j not neighbours:
+//  - i || j, i _|_ j (Rule D): the revolute intermediates are first all
+//    parallel to i, then all parallel to j (P joints turn nothing). Example:
+//    R||R||R keeps 1||3; R1||R3 across an R2 parallel to neither is lost;
+//    R_|_P_|_R; 1||3 keeps it (a P between).
+//  - i / j (coaxial): every intermediate fixes the line (a P across it is
+//    a P along it; a P at an angle moves the line off).
+//  - a common-point class: members' lines, object the point. R*R*R (S)
+//    keeps it: each R turns the next ones about a line through the point.
+//    A P along the first member's line may come first (the point slides
+//    along that line: R||P-R*R; 1*3), a P along the last member's line
+//    last. A class of exactly two lines says only that they
+//    meet, i.e. that they are coplanar: their plane is a second object (an R
+//    normal to both turns the second line inside the plane:
+//    R_|_R_|_R; 1*3 is kept).
+//  - a coplanar class with two or more lines: R members by their line, P
+//    members by their direction, object the plane.
+//  - a coplanar class with at most one line and three or more directions:
+//    a relation of directions only (their common normal); object the normal.
+//  - a coplanar class with at most one line and at most two directions says
+//    nothing (a line and a direction always lie in a plane): not a relation.
+//
+// Held platform orientation (the brief's "kept only while the platform keeps
+// its orientation"): with the last link's orientation fixed, base and
+// platform are one body as far as rotations go, the leg's rotations close a
+// loop, and the relative orientation of two links is also the product of the
+// rotations the other way round. A relation of directions only (parallel,
+// perpendicular, a directional coplanar class) that fails along the leg but
+// passes the same test along the other way round (the loop cut at another
+// arc between cyclically consecutive members) holds in every motion that
+// keeps the platform's orientation: Tsai's R_|_R-P-R_|_R; 1||5; 2||4 keeps
+// 2||4 anyway (a P between) and 1||5 this way (nothing the other way round);
+// P#R||R-P; 1#4 keeps P4 in the plane of P1 and R2 this way (R2 and R3
+// counter-rotate). Positional relations get no such help: the platform
+// still translates.
+// In that motion sum(qdot_k u_k) = 0 over the revolute joints. A run of
+// cyclically consecutive parallel revolutes (R5, R1 in Tsai's leg) can
+// counter-rotate freely; a revolute with no parallel cyclic neighbour moves
+// only if the loop of runs is a mobile spherical chain at the pose (the runs'
+// directions span 3D, and without it still span 3D, so that its rate is in
+// the kernel of a submersion); otherwise it is locked and the relation is
+// kept only by the lock, which no mechanism designer would call a leg:
+// R-R-R; 1||3 is rejected (R2 is locked once the platform keeps its
+// orientation).
+//
+// Each relation is judged on its own. A class that the other relations imply
+// (though the closure does not derive it) is kept with them whatever its own
+// rule says; such a matrix describes the same geometry as the matrix without
+// that class and is not emitted (canonical form, below).
+//
+// Every rule above is checked against finite random motions of realised legs
+// in tests/enumerate/leg_generator_test.cc: for every closed matrix of up to
+// four joints the rules and the motion agree both ways (kept / lost, and with
+// the orientation held: kept, and which joints are locked), and on a seeded
+// sample of 5- and 6-joint matrices.
+//
+#include "enumerate/leg_keeping.h"
+
+#include <set>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace pocsynth::enumerate {
+
+using engine::Closure;
+
+namespace keeping_rules {
+
+Chain ChainOf(int f, const std::vector<Member>& members, int cut) {
+  Chain chain;
+  std::vector<const Member*> at(f, nullptr);
+  for (const Member& m : members) at[m.joint] = &m;
+  const int r = static_cast<int>(members.size());
+  if (cut < 0) {
+    for (int k = members.front().joint; k <= members.back().joint; ++k) {
+      chain.joints.push_back(k);
+      chain.member.push_back(at[k]);
+    }
+    return chain;
+  }
+  // Start at member cut+1 and go forward (wrapping from the last joint to
+  // the first through the platform = base orientation) to member cut.
+  const int start = members[(cut + 1) % r].joint;
+  const int stop = members[cut].joint;
+  for (int k = start;; k = (k + 1) % f) {
+    chain.joints.push_back(k);
+    chain.member.push_back(at[k]);
+    if (k == stop) break;
+  }
+  return chain;
+}
+
+namespace {
+
+template <typename FixesObject>
+Keeping KeepingOfRelation(const Closure& c, const std::vector<Member>& members,
+                          bool directions_only, FixesObject fixes_object) {
+  const int f = c.size();
+  const Chain along = ChainOf(f, members, -1);
+  if (KeptAlong(c, along.joints, along.member, fixes_object)) return Keeping::kLegInvariant;
+  if (!directions_only) return Keeping::kLost;
+  // The arc from the last member round to the first is the one cut above;
+  // try the others.
+  for (int cut = 0; cut + 1 < static_cast<int>(members.size()); ++cut) {
+    const Chain round = ChainOf(f, members, cut);
+    if (KeptAlong(c, round.joints, round.member, fixes_object)) return Keeping::kOrientation;
+  }
+  return Keeping::kLost;
+}
+
+// Direction d lies in the plane of the non-parallel directions a and b.
+bool InPlaneOf(const Closure& c, int d, int a, int b) {
+  if (c.Parallel(d, a) || c.Parallel(d, b)) return true;
+  for (int w = 0; w < c.DirectionNodeCount(); ++w) {
+    if (c.DirectionOfNode(w) != w) continue;
+    if (c.Perpendicular(w, a) && c.Perpendicular(w, b) && c.Perpendicular(w, d)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string JointList(const std::vector<Member>& members) {
+  std::string text;
+  for (const Member& m : members) text += fmt::format("{}{}", text.empty() ? "" : ", ", m.joint + 1);
+  return text;
+}
+
+// Members of every common-point (point = true) or coplanar class, by class id.
+std::vector<ClassInfo> Classes(const Closure& c, bool point) {
+  const int f = c.size();
+  std::vector<ClassInfo> classes(f);
+  std::vector<std::set<int>> lines(f), directions(f);
+  for (int j = 0; j < f; ++j) {
+    const int id = point ? c.PointClass(j) : c.PlaneClass(j);
+    if (id < 0) continue;
+    ClassInfo& info = classes[id];
+    info.members.push_back({j, Carrier::kDirection});
+    if (IsRevolute(c, j)) {
+      if (lines[id].insert(c.LineClass(j)).second) info.line_representatives.push_back(j);
+    } else {
+      info.has_prismatic = true;
+    }
+    directions[id].insert(c.DirectionClass(j));
+  }
+  for (int id = 0; id < f; ++id) classes[id].directions = static_cast<int>(directions[id].size());
+  return classes;
+}
+
+// A coplanar class that every geometry satisfies: at most one line and at
+// most two directions (a line and a direction, or two directions, always lie
+// in a plane), or a single direction.
+bool IsVacuousPlane(const ClassInfo& info) {
+  const int lines = static_cast<int>(info.line_representatives.size());
+  return info.directions <= 1 || (lines <= 1 && info.directions <= 2);
+}
+
+// ClassifyKeeping, and the direction nodes that revolutes added after the leg
+// may be parallel to without breaking an orientation-kept relation (its
+// members' directions, and the normal of a coplanar class): the way round
+// passes through them, and only those fix the relation there.
+KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
+  const int f = c.size();
+  KeepingResult result;
+  auto note = [&result, round_directions](Keeping keeping, std::string relation,
+                                           std::vector<int> directions = {}) {
+    if (keeping == Keeping::kLegInvariant) return false;
+    if (keeping == Keeping::kOrientation && round_directions != nullptr) {
+      round_directions->insert(round_directions->end(), directions.begin(), directions.end());
+    }
+    if (keeping == Keeping::kLost) {
+      result.keeping = Keeping::kLost;
+      result.relation = std::move(relation);
+      return true;
+    }
+    if (result.keeping == Keeping::kLegInvariant) {
+      result.keeping = Keeping::kOrientation;
+      result.relation = std::move(relation);
+    }
+    return false;
+  };
+
+  // Pairs: directions (Rule D) and coaxial lines.
+  for (int a = 0; a < f; ++a) {
+    for (int b = a + 2; b < f; ++b) {
+      const bool parallel = c.Parallel(a, b);
+      if (parallel || c.Perpendicular(a, b)) {
+        const std::vector<Member> members{{a, Carrier::kDirection}, {b, Carrier::kDirection}};
+        const Keeping keeping = KeepingOfRelation(c, members, /*directions_only=*/true, [&](int k) {
+          return parallel && (!IsRevolute(c, k) || c.Parallel(k, a));
+        });
+        if (note(keeping, fmt::format("{}{}{}", a + 1, parallel ? "||" : "_|_", b + 1), {a, b})) {
+          return result;
+        }
+      }
+      if (IsRevolute(c, a) && IsRevolute(c, b) && c.Coaxial(a, b)) {
+        const std::vector<Member> members{{a, Carrier::kLine}, {b, Carrier::kLine}};
+        const Keeping keeping = KeepingOfRelation(
+            c, members, /*directions_only=*/false,
+            [&](int k) { return FixesMember(c, k, members[0]); });
+        if (note(keeping, fmt::format("{}/{}", a + 1, b + 1))) return result;
+      }
+    }
+  }
+
+  // Common-point classes.
+  for (ClassInfo& info : Classes(c, /*point=*/true)) {
+    if (info.line_representatives.size() < 2) continue;
+    for (Member& m : info.members) m.carrier = Carrier::kLine;
+    const int x = info.members.front().joint;
+    Keeping keeping = KeepingOfRelation(c, info.members, false, [&](int k) {
+      return IsRevolute(c, k) && c.CommonPoint(k, x);
+    });
+    if (keeping == Keeping::kLost && info.line_representatives.size() == 2) {
+      const int a = info.line_representatives[0];
+      const int b = info.line_representatives[1];
+      keeping = KeepingOfRelation(c, info.members, false, [&](int k) {
+        if (IsRevolute(c, k)) return c.Perpendicular(k, a) && c.Perpendicular(k, b);
+        return InPlaneOf(c, k, a, b);
+      });
+    }
+    if (note(keeping, fmt::format("common point of {}", JointList(info.members)))) return result;
+  }
+
+  // Coplanar classes.
+  const auto planes = Classes(c, /*point=*/false);
+  for (int id = 0; id < f; ++id) {
+    ClassInfo info = planes[id];
+    if (info.members.empty() || IsVacuousPlane(info)) continue;
+    const int normal = c.PlaneNormalNode(id);
+    const bool positional = info.line_representatives.size() >= 2;
+    Keeping keeping;
+    if (positional) {
+      for (Member& m : info.members) {
+        m.carrier = IsRevolute(c, m.joint) ? Carrier::kLine : Carrier::kDirection;
+      }
+      keeping = KeepingOfRelation(c, info.members, false, [&](int k) {
+        return IsRevolute(c, k) ? c.Parallel(k, normal) : c.Perpendicular(k, normal);
+      });
+    } else {
+      keeping = KeepingOfRelation(c, info.members, /*directions_only=*/true, [&](int k) {
+        return !IsRevolute(c, k) || c.Parallel(k, normal);
+      });
+    }
+    std::vector<int> directions{normal};
+    for (const Member& m : info.members) directions.push_back(m.joint);
+    if (note(keeping, fmt::format("plane of {}", JointList(info.members)), directions)) {
+      return result;
+    }
+  }
+  return result;
+}
+
+// Pairwise relations whose keepability a prefix already decides: directions
+// and coaxial lines depend only on the parallels of the joints between, which
+// a closed prefix shows as they will be. False when one is lost whatever
+// joints follow (the way round the loop is judged on the joints known).
+bool PrefixPairsKeepable(const Closure& c) {
+  const int k = c.size();
+  for (int a = 0; a < k; ++a) {
+    for (int b = a + 2; b < k; ++b) {
+      const bool parallel = c.Parallel(a, b);
+      if (parallel || c.Perpendicular(a, b)) {
+        const std::vector<Member> members{{a, Carrier::kDirection}, {b, Carrier::kDirection}};
+        const Chain along = ChainOf(k, members, -1);
+        if (!KeptAlong(c, along.joints, along.member, [&](int j) {
+              return parallel && (!IsRevolute(c, j) || c.Parallel(j, a));
+            })) {
+          // Rule D on the known part of the way round: a-1..0, then k-1..b+1.
+          bool prefix = true;
+          auto step = [&](int j) {
+            if (!IsRevolute(c, j)) return true;
+            if (prefix && c.Parallel(j, a)) return true;
+            prefix = false;
+            return c.Parallel(j, b);
+          };
+          bool possible = true;
+          for (int j = a - 1; j >= 0 && possible; --j) possible = step(j);
+          for (int j = k - 1; j > b && possible; --j) possible = step(j);
+          if (!possible) return false;
+        }
+      }
+      if (IsRevolute(c, a) && IsRevolute(c, b) && c.Coaxial(a, b)) {
+        for (int j = a + 1; j < b; ++j) {
+          if (!FixesMember(c, j, {a, Carrier::kLine})) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace keeping_rules
+
+KeepingResult ClassifyKeeping(const Closure& c) { return keeping_rules::Classify(c, nullptr); }
+
+}  // namespace pocsynth::enumerate

@@ -1,0 +1,124 @@
+// The keeping rules of the leg generator: which relations of a closed leg
+// survive its own motion, or hold only while the platform keeps its
+// orientation (design.md section 3; the rules are stated in leg_keeping.cc).
+// The public part is ClassifyKeeping; namespace keeping_rules holds the
+// building blocks that the validity check (leg_check.cc) and the search
+// (leg_generator.cc) apply to prefixes and rows.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/closure.h"
+
+namespace pocsynth::enumerate {
+
+/// Whether a relation survives the leg's motion.
+enum class Keeping : std::uint8_t {
+  kLegInvariant,  ///< under every motion of the leg's joints
+  kOrientation,   ///< only while the last link keeps its orientation
+  kLost,          ///< broken by some motion
+};
+
+struct KeepingResult {
+  Keeping keeping = Keeping::kLegInvariant;
+  /// The first relation that is lost (kLost), or the first one that needs
+  /// the platform's orientation (kOrientation), in chain notation
+  /// ("1||3", "plane of 1, 2, 4"); empty when leg-invariant.
+  std::string relation;
+};
+
+/// The invariance rules of leg_keeping.cc applied to every relation of a
+/// closed leg (joints 0..f-1 of `leg`, a one-leg closure). Pure
+/// combinatorics on the closure; does not check the lock condition of
+/// orientation-kept relations (CheckLeg does, on realised directions).
+KeepingResult ClassifyKeeping(const engine::Closure& leg);
+
+namespace keeping_rules {
+
+inline bool IsRevolute(const engine::Closure& c, int k) {
+  return c.type(k) == engine::JointType::kRevolute;
+}
+
+// What a relation needs of a member axis.
+enum class Carrier : std::uint8_t { kLine, kDirection };
+
+struct Member {
+  int joint = 0;
+  Carrier carrier = Carrier::kDirection;
+};
+
+inline bool FixesMember(const engine::Closure& c, int k, const Member& m) {
+  if (m.carrier == Carrier::kDirection) return !IsRevolute(c, k) || c.Parallel(k, m.joint);
+  if (IsRevolute(c, k)) return IsRevolute(c, m.joint) && c.Coaxial(k, m.joint);
+  return c.Parallel(k, m.joint);
+}
+
+// The A* O* B* test along `chain` (joint indices from the first member to the
+// last, both included, in the order the links follow each other); `member`
+// says which positions are members and what they carry. Greedy is exact:
+// staying in an earlier phase never loses an option.
+template <typename FixesObject>
+bool KeptAlong(const engine::Closure& c, const std::vector<int>& chain,
+               const std::vector<const Member*>& member, FixesObject fixes_object) {
+  const int length = static_cast<int>(chain.size());
+  int phase = 0;  // 0: fixing the members before, 1: the object, 2: the members after
+  for (int p = 1; p + 1 < length; ++p) {
+    const int k = chain[p];
+    if (phase == 0) {
+      bool fixes_all = true;
+      for (int q = 0; q < p && fixes_all; ++q) {
+        if (member[q] != nullptr) fixes_all = FixesMember(c, k, *member[q]);
+      }
+      if (fixes_all) continue;
+      phase = 1;
+    }
+    if (phase == 1) {
+      if (fixes_object(k)) continue;
+      phase = 2;
+    }
+    for (int q = p + 1; q < length; ++q) {
+      if (member[q] != nullptr && !FixesMember(c, k, *member[q])) return false;
+    }
+  }
+  return true;
+}
+
+// The chain from the first to the last member along the leg (cut = -1), or
+// round the loop closed through the platform, cut at the arc after member
+// `cut` (the arc from member cut to member cut+1, cyclically).
+struct Chain {
+  std::vector<int> joints;
+  std::vector<const Member*> member;
+};
+
+Chain ChainOf(int f, const std::vector<Member>& members, int cut);
+
+// Member joints as text: "1, 3, 4".
+std::string JointList(const std::vector<Member>& members);
+
+struct ClassInfo {
+  std::vector<Member> members;
+  std::vector<int> line_representatives;  // one R member per distinct line
+  int directions = 0;                     // distinct direction classes
+  bool has_prismatic = false;
+};
+
+// Members of every common-point (point = true) or coplanar class, by class id.
+std::vector<ClassInfo> Classes(const engine::Closure& c, bool point);
+
+// A coplanar class that every geometry satisfies (not a relation).
+bool IsVacuousPlane(const ClassInfo& info);
+
+// ClassifyKeeping, and the direction nodes that revolutes added after the leg
+// may be parallel to without breaking an orientation-kept relation (see
+// leg_keeping.cc).
+KeepingResult Classify(const engine::Closure& c, std::vector<int>* round_directions);
+
+// Pairwise relations whose keepability a prefix already decides (see
+// leg_keeping.cc); false when one is lost whatever joints follow.
+bool PrefixPairsKeepable(const engine::Closure& c);
+
+}  // namespace keeping_rules
+}  // namespace pocsynth::enumerate
