@@ -20,6 +20,7 @@ add_library(pocsynth_engine
   second_order.cc
   relation_residuals.cc
   finite_mobility.cc
+  first_order.cc
   finite_motion.cc
   screw_check.cc
   degenerate_geometry.cc
