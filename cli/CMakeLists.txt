@@ -1,4 +1,5 @@
-# cli: the pocsynth program; thin, argument parsing and printing only.
+# cli: the pocsynth program; thin, argument parsing and printing only. Uses
+# engine, enumerate, catalog, draw and mjcf; nothing below it uses cli.
 add_library(pocsynth_cli_report analysis_report.cc actuation_report.cc degenerate_report.cc)
 target_link_libraries(pocsynth_cli_report
   PUBLIC pocsynth_engine nlohmann_json::nlohmann_json

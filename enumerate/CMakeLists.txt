@@ -1,5 +1,6 @@
 # enumerate: leg generator, mechanism sources, per-item analysis and the
-# oneTBB pipeline. Uses engine; knows nothing of SQLite.
+# oneTBB pipeline. Uses engine; knows nothing of SQLite (results leave
+# through the BatchSink seam, which cli's catalogue sink implements).
 add_library(pocsynth_enumerate
   leg_check.cc
   leg_generator.cc
