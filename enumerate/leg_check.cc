@@ -382,84 +382,92 @@ bool WellFormed(const TopologyMatrix& matrix, std::string* detail) {
 
 namespace leg_validity {
 
-// Runs the checks; the first that fails is reported. `extendable` is set
-// when the checks that the first k joints of every valid leg pass have
-// passed (closed, consistent, pairwise relations keepable, non-degenerate,
-// no lock that later joints cannot free). With `need_extendable` false (the
-// last joint count of a run, and CheckLeg) the costlier geometric checks are
-// skipped once the matrix is known to fail anyway.
-Evaluation Evaluate(const TopologyMatrix& matrix, bool need_extendable) {
-  Evaluation out;
-  LegCheck& check = out.check;
-  auto fail = [&out](LegStatus status, std::string detail) {
-    out.check.status = status;
-    out.check.detail = std::move(detail);
-    return out;
-  };
+namespace {
+
+// The first failure of a stage, or nothing.
+using Failure = std::optional<LegCheck>;
+
+Failure Fail(LegStatus status, std::string detail) {
+  return LegCheck{status, false, std::move(detail)};
+}
+
+// The checks a closure decides alone, which no later joint changes: well
+// formed, consistent, closed, pairwise relations keepable, not obviously
+// degenerate. Sets `closure` when they pass.
+Failure CombinatorialChecks(const TopologyMatrix& matrix, std::optional<Closure>& closure) {
   std::string detail;
-  if (!WellFormed(matrix, &detail)) return fail(LegStatus::kMalformed, detail);
-  const int f = static_cast<int>(matrix.size());
-  std::optional<Closure> closure;
+  if (!WellFormed(matrix, &detail)) return Fail(LegStatus::kMalformed, detail);
   try {
     closure.emplace(CloseMatrix(matrix));
   } catch (const InvalidMechanism& e) {
-    return fail(LegStatus::kInconsistent, e.what());
+    return Fail(LegStatus::kInconsistent, e.what());
   }
   if (engine::ClosedMatrix(*closure) != matrix) {
-    return fail(LegStatus::kNotClosed, "its closure shows other codes");
+    return Fail(LegStatus::kNotClosed, "its closure shows other codes");
   }
   if (!keeping_rules::PrefixPairsKeepable(*closure)) {
-    return fail(LegStatus::kNotKeepable, "a relation of two directions or lines is lost");
+    return Fail(LegStatus::kNotKeepable, "a relation of two directions or lines is lost");
   }
   if (std::string degenerate = ObviousDegeneracy(*closure); !degenerate.empty()) {
-    return fail(LegStatus::kDegenerate, degenerate);
+    return Fail(LegStatus::kDegenerate, degenerate);
   }
+  return std::nullopt;
+}
 
-  // Class relations (common point, coplanar) are decided on the whole leg
-  // only: a later joint can make a joint between two members a fixer through
-  // a relation this block does not show (R_|_R*R||P; 1#3; 2_|_4: R2 _|_ R3
-  // follows from P4), so a class lost here may be kept in a longer leg.
-  std::vector<int> round_directions;
-  const KeepingResult keeping = keeping_rules::Classify(*closure, &round_directions);
-  std::optional<LegCheck> rejected;  // a failure that does not stop extension
-  auto reject = [&rejected](LegStatus status, std::string text) {
-    if (!rejected) rejected = LegCheck{status, false, std::move(text)};
+// The checks of the whole leg that a longer leg may pass although this one
+// fails them: class relations (common point, coplanar) are decided on the
+// whole leg only, as a later joint can make a joint between two members a
+// fixer through a relation this block does not show (R_|_R*R||P; 1#3;
+// 2_|_4: R2 _|_ R3 follows from P4), and a later joint can free a lock. The
+// first such failure goes to `deferred`; the return value is a failure that
+// ends the search here (the directions do not realise).
+struct Deferred {
+  KeepingResult keeping;
+  Failure failure;
+  bool lock_may_be_freed = true;
+};
+
+Failure DeferredChecks(const Closure& closure, Deferred& deferred) {
+  auto reject = [&deferred](LegStatus status, std::string text) {
+    if (!deferred.failure) deferred.failure = LegCheck{status, false, std::move(text)};
   };
+  std::vector<int> round_directions;
+  deferred.keeping = keeping_rules::Classify(closure, &round_directions);
+  const KeepingResult& keeping = deferred.keeping;
   if (keeping.keeping == Keeping::kLost) {
     reject(LegStatus::kNotKeepable, fmt::format("{} is lost when the leg moves", keeping.relation));
   }
   // The lock needs directions only.
-  bool lock_may_be_freed = true;
   if (keeping.keeping == Keeping::kOrientation) {
     try {
       const std::vector<Eigen::Vector3d> direction =
-          engine::RealiseDirections(*closure, engine::kDefaultPocSeed).node;
-      const std::vector<int> locked = LockedJoints(*closure, direction);
+          engine::RealiseDirections(closure, engine::kDefaultPocSeed).node;
+      const std::vector<int> locked = LockedJoints(closure, direction);
       if (!locked.empty()) {
-        lock_may_be_freed = LockMayBeFreed(*closure, direction, locked, round_directions);
+        deferred.lock_may_be_freed = LockMayBeFreed(closure, direction, locked, round_directions);
         reject(LegStatus::kLocked,
                fmt::format("{} holds only while the platform keeps its orientation, and then "
                            "joint {} cannot move",
                            keeping.relation, locked.front() + 1));
       }
     } catch (const InvalidMechanism& e) {
-      return fail(LegStatus::kInconsistent, e.what());
+      return Fail(LegStatus::kInconsistent, e.what());
     }
   }
-  for (const ClassInfo& info : Classes(*closure, /*point=*/false)) {
+  for (const ClassInfo& info : Classes(closure, /*point=*/false)) {
     if (!info.members.empty() && IsVacuousPlane(info)) {
       reject(LegStatus::kNotCanonical, fmt::format("the coplanar class of {} holds in every geometry",
                                                    JointList(info.members)));
     }
   }
-  const bool may_extend = need_extendable && f < kMaxLegJoints && lock_may_be_freed;
-  if (rejected && !may_extend) {
-    check = *rejected;
-    return out;
-  }
+  return std::nullopt;
+}
 
-  // Rank: the leg's POC space at a generic realisation, exactly as
-  // AnalyzePoc computes it (same seed, same function).
+// Rank: the leg's POC space at a generic realisation, exactly as AnalyzePoc
+// computes it (same seed, same function). Sets `generic` to whether the
+// realisation is generic, and `non_generic` to what it shares otherwise.
+Failure RankCheck(const TopologyMatrix& matrix, bool& generic, std::string& non_generic) {
+  const int f = static_cast<int>(matrix.size());
   engine::MechanismSpec one_leg;
   one_leg.legs.push_back(engine::LegFromMatrix(matrix, "leg"));
   engine::Realisation realisation;
@@ -468,30 +476,78 @@ Evaluation Evaluate(const TopologyMatrix& matrix, bool need_extendable) {
     mechanism.emplace(std::move(one_leg));
     realisation = engine::RealiseGeometry(*mechanism, engine::kDefaultPocSeed);
   } catch (const InvalidMechanism& e) {
-    return fail(LegStatus::kInconsistent, e.what());
+    return Fail(LegStatus::kInconsistent, e.what());
   }
   const engine::LegPoc poc = engine::ComputeLegPoc(mechanism->closure(), 0, f, realisation.axes);
   if (poc.space.dim() < f) {
-    return fail(LegStatus::kDegenerate, fmt::format("rank {} below {} joints", poc.space.dim(), f));
+    return Fail(LegStatus::kDegenerate, fmt::format("rank {} below {} joints", poc.space.dim(), f));
   }
-  out.extendable = may_extend;
-  if (rejected) {
-    check = *rejected;
+  generic = realisation.generic;
+  non_generic = realisation.non_generic;
+  return std::nullopt;
+}
+
+// The canonical form among the matrices of one geometry.
+Failure CanonicalChecks(const Closure& closure, const TopologyMatrix& matrix) {
+  if (std::string lone = NonCanonicalIntersection(closure, matrix); !lone.empty()) {
+    return Fail(LegStatus::kNotCanonical, lone);
+  }
+  if (std::string redundant = RedundantClass(closure, matrix); !redundant.empty()) {
+    return Fail(LegStatus::kNotCanonical, redundant);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+// Runs the checks; the first that fails is reported. `extendable` is set
+// when the checks that the first k joints of every valid leg pass have
+// passed (closed, consistent, pairwise relations keepable, non-degenerate,
+// no lock that later joints cannot free). With `need_extendable` false (the
+// last joint count of a run, and CheckLeg) the costlier geometric checks are
+// skipped once the matrix is known to fail anyway. The stages run in order, the
+// costly geometric ones last.
+Evaluation Evaluate(const TopologyMatrix& matrix, bool need_extendable) {
+  Evaluation out;
+  std::optional<Closure> closure;
+  if (Failure failure = CombinatorialChecks(matrix, closure)) {
+    out.check = *failure;
     return out;
   }
-  if (!realisation.generic) {
-    return fail(LegStatus::kAmbiguous,
-                fmt::format("in every realisation {}, which the closure does not state",
-                            realisation.non_generic));
+  Deferred deferred;
+  if (Failure failure = DeferredChecks(*closure, deferred)) {
+    out.check = *failure;
+    return out;
   }
-  if (std::string lone = NonCanonicalIntersection(*closure, matrix); !lone.empty()) {
-    return fail(LegStatus::kNotCanonical, lone);
+  const int f = static_cast<int>(matrix.size());
+  const bool may_extend = need_extendable && f < kMaxLegJoints && deferred.lock_may_be_freed;
+  if (deferred.failure && !may_extend) {
+    out.check = *deferred.failure;
+    return out;
   }
-  if (std::string redundant = RedundantClass(*closure, matrix); !redundant.empty()) {
-    return fail(LegStatus::kNotCanonical, redundant);
+  bool generic = true;
+  std::string non_generic;
+  if (Failure failure = RankCheck(matrix, generic, non_generic)) {
+    out.check = *failure;
+    return out;
   }
-  check.status = LegStatus::kValid;
-  check.leg_invariant = keeping.keeping == Keeping::kLegInvariant;
+  out.extendable = may_extend;
+  if (deferred.failure) {
+    out.check = *deferred.failure;
+    return out;
+  }
+  if (!generic) {
+    out.check = *Fail(LegStatus::kAmbiguous,
+                      fmt::format("in every realisation {}, which the closure does not state",
+                                  non_generic));
+    return out;
+  }
+  if (Failure failure = CanonicalChecks(*closure, matrix)) {
+    out.check = *failure;
+    return out;
+  }
+  out.check.status = LegStatus::kValid;
+  out.check.leg_invariant = deferred.keeping.keeping == Keeping::kLegInvariant;
   return out;
 }
 
