@@ -18,7 +18,6 @@ add_library(pocsynth_cli_commands
   merge_command.cc
   bench_command.cc
   catalogue_sink.cc
-  leg_table.cc
   program_version.cc)
 target_compile_definitions(pocsynth_cli_commands PRIVATE POCSYNTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pocsynth_cli_commands

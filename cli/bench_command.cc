@@ -14,7 +14,7 @@
 
 #include "catalog/catalogue_writer.h"
 #include "cli/catalogue_sink.h"
-#include "cli/leg_table.h"
+#include "enumerate/job_legs.h"
 #include "cli/program_version.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/pipeline.h"
@@ -57,7 +57,7 @@ int RunBench(const BenchOptions& options) {
   std::filesystem::create_directories(dir);
 
   auto start = std::chrono::steady_clock::now();
-  const JobLegs legs = BuildJobLegs(kMaxJoints);
+  const enumerate::JobLegs legs = enumerate::BuildJobLegs(kMaxJoints);
   const double legs_seconds = Since(start);
   const enumerate::SymmetricSource source(legs.table.summaries, kLegs, kLegs);
 

@@ -35,7 +35,7 @@ static_assert(SameValue(catalog::MobilityClass::kRegular, engine::MobilityClass:
               SameValue(catalog::MobilityClass::kShaky, engine::MobilityClass::kShaky) &&
               SameValue(catalog::MobilityClass::kSingular, engine::MobilityClass::kSingular));
 
-std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const JobLegs& legs) {
+std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const enumerate::JobLegs& legs) {
   std::vector<std::int64_t> ids;
   ids.reserve(legs.generated.size());
   for (std::size_t i = 0; i < legs.generated.size(); ++i) {
@@ -44,8 +44,8 @@ std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const Job
     row.joints = leg.joint_count;
     row.matrix = nlohmann::json(leg.matrix).dump();
     row.chain = leg.chain;
-    row.t = legs.table.summaries[i].t;
-    row.r = legs.table.summaries[i].r;
+    row.t = leg.t;
+    row.r = leg.r;
     row.leg_invariant = leg.leg_invariant;
     ids.push_back(writer.AddLeg(row));
   }

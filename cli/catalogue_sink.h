@@ -7,14 +7,14 @@
 #include <vector>
 
 #include "catalog/catalogue_writer.h"
-#include "cli/leg_table.h"
+#include "enumerate/job_legs.h"
 #include "enumerate/pipeline.h"
 
 namespace pocsynth::cli {
 
 /// Adds every leg of the job (the same order on every run, so ids match
 /// between runs, shards and resumes); returns the catalogue id per leg.
-std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const JobLegs& legs);
+std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const enumerate::JobLegs& legs);
 
 /// The catalogue row of an analysed item; `leg_ids` maps leg-table indices.
 catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,

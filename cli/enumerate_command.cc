@@ -21,7 +21,7 @@
 #include "catalog/motion_label.h"
 #include "catalog/sqlite_error.h"
 #include "cli/catalogue_sink.h"
-#include "cli/leg_table.h"
+#include "enumerate/job_legs.h"
 #include "cli/program_version.h"
 #include "engine/chain_notation.h"
 #include "engine/error.h"
@@ -150,7 +150,7 @@ int Enumerate(const EnumerateOptions& options) {
   catalog::CatalogueWriter writer(options.db, writer_options);
 
   const auto started = std::chrono::steady_clock::now();
-  const JobLegs legs = BuildJobLegs(options.max_joints, options.with_legs);
+  const enumerate::JobLegs legs = enumerate::BuildJobLegs(options.max_joints, options.with_legs);
   const std::vector<std::int64_t> leg_ids = AddJobLegs(writer, legs);
   writer.CommitBatch(writer.resume_point());
 

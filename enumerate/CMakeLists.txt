@@ -2,6 +2,7 @@
 # oneTBB pipeline. Uses engine; knows nothing of SQLite (results leave
 # through the BatchSink seam, which cli's catalogue sink implements).
 add_library(pocsynth_enumerate
+  job_legs.cc
   leg_check.cc
   leg_generator.cc
   leg_keeping.cc

@@ -388,7 +388,11 @@ namespace {
 using Failure = std::optional<LegCheck>;
 
 Failure Fail(LegStatus status, std::string detail) {
-  return LegCheck{status, false, std::move(detail)};
+  LegCheck check;
+  check.status = status;
+  check.leg_invariant = false;
+  check.detail = std::move(detail);
+  return check;
 }
 
 // The checks a closure decides alone, which no later joint changes: well
@@ -403,6 +407,7 @@ Failure CombinatorialChecks(const TopologyMatrix& matrix, std::optional<Closure>
     return Fail(LegStatus::kInconsistent, e.what());
   }
   if (engine::ClosedMatrix(*closure) != matrix) {
+    closure.reset();  // the closure of another matrix
     return Fail(LegStatus::kNotClosed, "its closure shows other codes");
   }
   if (!keeping_rules::PrefixPairsKeepable(*closure)) {
@@ -429,7 +434,7 @@ struct Deferred {
 
 Failure DeferredChecks(const Closure& closure, Deferred& deferred) {
   auto reject = [&deferred](LegStatus status, std::string text) {
-    if (!deferred.failure) deferred.failure = LegCheck{status, false, std::move(text)};
+    if (!deferred.failure) deferred.failure = *Fail(status, std::move(text));
   };
   std::vector<int> round_directions;
   deferred.keeping = keeping_rules::Classify(closure, &round_directions);
@@ -466,7 +471,8 @@ Failure DeferredChecks(const Closure& closure, Deferred& deferred) {
 // Rank: the leg's POC space at a generic realisation, exactly as AnalyzePoc
 // computes it (same seed, same function). Sets `generic` to whether the
 // realisation is generic, and `non_generic` to what it shares otherwise.
-Failure RankCheck(const TopologyMatrix& matrix, bool& generic, std::string& non_generic) {
+Failure RankCheck(const TopologyMatrix& matrix, bool& generic, std::string& non_generic,
+                  LegCheck& check) {
   const int f = static_cast<int>(matrix.size());
   engine::MechanismSpec one_leg;
   one_leg.legs.push_back(engine::LegFromMatrix(matrix, "leg"));
@@ -484,6 +490,9 @@ Failure RankCheck(const TopologyMatrix& matrix, bool& generic, std::string& non_
   }
   generic = realisation.generic;
   non_generic = realisation.non_generic;
+  // AnalyzePoc of the leg alone: no loop, so the platform is the leg's space.
+  check.t = poc.space.Translations().dim();
+  check.r = poc.space.Rotations().dim();
   return std::nullopt;
 }
 
@@ -509,7 +518,7 @@ Failure CanonicalChecks(const Closure& closure, const TopologyMatrix& matrix) {
 // costly geometric ones last.
 Evaluation Evaluate(const TopologyMatrix& matrix, bool need_extendable) {
   Evaluation out;
-  std::optional<Closure> closure;
+  std::optional<Closure>& closure = out.closure;
   if (Failure failure = CombinatorialChecks(matrix, closure)) {
     out.check = *failure;
     return out;
@@ -527,7 +536,7 @@ Evaluation Evaluate(const TopologyMatrix& matrix, bool need_extendable) {
   }
   bool generic = true;
   std::string non_generic;
-  if (Failure failure = RankCheck(matrix, generic, non_generic)) {
+  if (Failure failure = RankCheck(matrix, generic, non_generic, out.check)) {
     out.check = *failure;
     return out;
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "engine/closure.h"
@@ -35,6 +36,10 @@ const char* LegStatusName(LegStatus status);
 struct LegCheck {
   LegStatus status = LegStatus::kValid;
   bool leg_invariant = true;  ///< meaningful when status is kValid
+  /// The leg's own POC (its twist space at the POC engine's realisation:
+  /// AnalyzePoc of the leg alone), meaningful when status is kValid.
+  int t = 0;
+  int r = 0;
   std::string detail;         ///< one line: what failed
 };
 
@@ -64,6 +69,9 @@ engine::Closure CloseMatrix(const engine::TopologyMatrix& matrix);
 struct Evaluation {
   LegCheck check;
   bool extendable = false;  // some longer leg may have this as its first joints
+  // The closure of the matrix, once it closed to itself (the search extends
+  // and emits from it instead of closing the matrix again).
+  std::optional<engine::Closure> closure;
 };
 
 // The checks of CheckLeg, with `extendable` for the search (leg_check.cc).

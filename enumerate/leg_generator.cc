@@ -139,33 +139,34 @@ class Generator {
     ++stats_->candidates_by_joints[f];
     const Evaluation evaluation = Evaluate(matrix, /*need_extendable=*/f < max_joints_);
     ++stats_->candidates_by_status[static_cast<int>(evaluation.check.status)];
-    if (evaluation.check.status == LegStatus::kValid) {
-      Emit(matrix, evaluation.check.leg_invariant);
-    }
+    // Emitted and extended from the closure the check built: a matrix is
+    // closed once.
+    if (evaluation.check.status == LegStatus::kValid) Emit(matrix, evaluation);
     if (evaluation.extendable && f < max_joints_) {
       ++stats_->prefixes_by_joints[f];
       ++stats_->prefixes_by_status[static_cast<int>(evaluation.check.status)];
-      Extend(matrix);
+      Extend(matrix, *evaluation.closure);
     }
   }
 
-  void Emit(const TopologyMatrix& matrix, bool leg_invariant) {
+  void Emit(const TopologyMatrix& matrix, const Evaluation& evaluation) {
     GeneratedLeg leg;
     leg.matrix = matrix;
     leg.spec = engine::LegFromMatrix(matrix, "leg");
-    leg.chain = CanonicalChain(matrix, engine::CloseLeg(leg.spec));
+    leg.chain = CanonicalChain(matrix, *evaluation.closure);
     // A generated leg never reports an error; short positions keep a
     // 6-joint list of several 100k legs small.
     for (auto& clause : leg.spec.clauses) clause.where = "leg";
     leg.joint_count = static_cast<int>(matrix.size());
-    leg.leg_invariant = leg_invariant;
+    leg.leg_invariant = evaluation.check.leg_invariant;
+    leg.t = evaluation.check.t;
+    leg.r = evaluation.check.r;
     ++stats_->legs_by_joints[leg.joint_count];
     legs_.push_back(std::move(leg));
   }
 
-  void Extend(const TopologyMatrix& parent) {
+  void Extend(const TopologyMatrix& parent, const Closure& closure) {
     const int k = static_cast<int>(parent.size());
-    const Closure closure = CloseMatrix(parent);
     // Direction pairs of the prefix lost along the leg: kept only the way
     // round, where the new joint will stand (see PrefixPairsKeepable).
     std::vector<std::pair<int, int>> round_pairs;

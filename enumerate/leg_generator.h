@@ -36,6 +36,9 @@ struct GeneratedLeg {
   /// its orientation (Tsai's UPU leg); the mechanism's numeric finite-motion
   /// check then decides whether the mechanism keeps it.
   bool leg_invariant = true;
+  /// The leg's own POC (CheckLeg's t and r: AnalyzePoc of the leg alone).
+  int t = 0;
+  int r = 0;
 };
 
 /// Every valid leg with 1..max_joints joints (max_joints in 1..6, else

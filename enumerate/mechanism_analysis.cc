@@ -41,18 +41,23 @@ engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table) {
 
 }  // namespace
 
-LegTable LegTableOf(std::vector<engine::LegSpec> specs) {
+LegTable LegTableOf(const std::vector<GeneratedLeg>& legs) {
   LegTable table;
-  const std::size_t n = specs.size();
-  table.summaries.resize(n);
+  const std::size_t n = legs.size();
+  table.specs.reserve(n);
+  table.summaries.reserve(n);
+  for (const GeneratedLeg& leg : legs) {
+    table.specs.push_back(leg.spec);
+    table.summaries.push_back(SummaryOf(leg));
+  }
+  // Clause closures are built, not closed: a mechanism closes them together
+  // with its arrangements (Closure::DisjointUnion).
   std::vector<std::optional<engine::Closure>> closures(n);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    table.summaries[i] = SummariseLeg(specs[i]);
-    closures[i].emplace(engine::LegClauseClosure(specs[i]));
+    closures[i].emplace(engine::LegClauseClosure(table.specs[i]));
   });
   table.closures.reserve(n);
   for (auto& closure : closures) table.closures.push_back(std::move(*closure));
-  table.specs = std::move(specs);
   return table;
 }
 

@@ -10,6 +10,7 @@
 #include "engine/mobility.h"
 #include "engine/screw_check.h"
 #include "engine/topology.h"
+#include "enumerate/leg_generator.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/work_item.h"
 
@@ -25,9 +26,9 @@ struct LegTable {
   std::vector<engine::Closure> closures;
 };
 
-/// The table of `specs`: summaries and clause closures, once per leg (in
-/// parallel). Throws InvalidMechanism for a leg whose clauses contradict.
-LegTable LegTableOf(std::vector<engine::LegSpec> specs);
+/// The table of checked legs: their specs, summaries (from what the check
+/// found: no leg is analysed again) and clause closures (in parallel).
+LegTable LegTableOf(const std::vector<GeneratedLeg>& legs);
 
 struct AnalysisOptions {
   /// Run the numeric check on every mobile mechanism (DOF > 0) ...

@@ -2,8 +2,7 @@
 #include "enumerate/mechanism_source.h"
 
 #include "engine/check.h"
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
+#include "engine/leg_closure.h"
 
 namespace pocsynth::enumerate {
 
@@ -11,16 +10,13 @@ namespace {
 constexpr std::uint64_t kPresetPairs = kPresets.size() * kPresets.size();
 }
 
-LegSummary SummariseLeg(const engine::LegSpec& leg) {
-  engine::MechanismSpec single;
-  single.legs.push_back(leg);
-  const engine::PocResult poc = engine::AnalyzePoc(engine::Mechanism(single));
+LegSummary SummaryOf(const GeneratedLeg& leg) {
   LegSummary summary;
-  summary.joints = static_cast<int>(leg.joints.size());
-  summary.t = poc.t;
-  summary.r = poc.r;
-  summary.first_revolute = leg.joints.front() == engine::JointType::kRevolute;
-  summary.last_revolute = leg.joints.back() == engine::JointType::kRevolute;
+  summary.joints = leg.joint_count;
+  summary.t = leg.t;
+  summary.r = leg.r;
+  summary.first_revolute = leg.matrix.front().front() == engine::kRevoluteCode;
+  summary.last_revolute = leg.matrix.back().back() == engine::kRevoluteCode;
   return summary;
 }
 

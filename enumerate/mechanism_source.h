@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/topology.h"
+#include "enumerate/leg_generator.h"
 #include "enumerate/work_item.h"
 
 namespace pocsynth::enumerate {
@@ -19,9 +20,9 @@ struct LegSummary {
   bool last_revolute = false;
 };
 
-/// The summary of one leg: joint count, end-joint types and its own POC
-/// (the single-leg POC engine result).
-LegSummary SummariseLeg(const engine::LegSpec& leg);
+/// The summary of one checked leg: joint count, end-joint types and its own
+/// POC (as CheckLeg found it).
+LegSummary SummaryOf(const GeneratedLeg& leg);
 
 class MechanismSource {
  public:

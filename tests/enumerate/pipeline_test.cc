@@ -9,6 +9,7 @@
 #include "engine/leg_closure.h"
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
+#include "enumerate/job_legs.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/pipeline.h"
 
@@ -16,9 +17,9 @@ namespace pocsynth::enumerate {
 namespace {
 
 LegTable TableOf(const std::vector<std::string>& chains) {
-  std::vector<engine::LegSpec> specs;
-  for (const auto& chain : chains) specs.push_back(engine::ParseChain(chain, "leg"));
-  return LegTableOf(std::move(specs));
+  std::vector<GeneratedLeg> legs;
+  for (const auto& chain : chains) legs.push_back(LegOfChain(chain, "leg"));
+  return LegTableOf(legs);
 }
 
 struct Row {
