@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/result_status.h"
 #include "engine/topology.h"
 
 namespace pocsynth::catalog {
@@ -18,30 +19,12 @@ using engine::kMaxLegJoints;
 /// most 6; sum f - sum xi stays below 32 for any 6 legs of 6 joints.
 inline constexpr int kMaxDof = 31;
 
-/// Outcome of the POC rules; the values are those of engine::PocStatus and of
-/// the catalogue's poc_statuses table.
-enum class PocStatus : std::uint8_t {
-  kDecided = 0,
-  kDegenerateLeg = 1,
-  kUndecidedGeometry = 2,
-};
-
-/// Outcome of the numeric screw check; the values are those of
-/// engine::NumericStatus and of the catalogue's numeric_statuses table.
-enum class NumericStatus : std::uint8_t {
-  kOk = 0,
-  kAmbiguousRank = 1,
-  kNoGeometry = 2,
-  kWalkFailed = 3,
-};
-
-/// Finite-mobility class of a mechanism; the values are those of
-/// engine::MobilityClass and of the catalogue's mobility_classes table.
-enum class MobilityClass : std::uint8_t {
-  kRegular = 0,
-  kShaky = 1,
-  kSingular = 2,
-};
+/// The engine's outcomes, stored as they are: a value is the id of its row in
+/// the catalogue's poc_statuses, numeric_statuses and mobility_classes tables
+/// (static_asserts in row_codec.cc, names checked by tests/catalog).
+using engine::MobilityClass;
+using engine::NumericStatus;
+using engine::PocStatus;
 
 /// The finite-mobility figures beside the finite dof, t, r of a row
 /// (design.md section 7).

@@ -13,6 +13,20 @@ namespace {
 
 namespace bits = code_bits;
 
+// The enums are stored as they are: each value is the id of its row in
+// schema/catalogue.sql's poc_statuses, numeric_statuses and mobility_classes
+// (tests/catalog/schema_test.cc checks the names beside the ids).
+static_assert(static_cast<int>(PocStatus::kDecided) == 0 &&
+              static_cast<int>(PocStatus::kDegenerateLeg) == 1 &&
+              static_cast<int>(PocStatus::kUndecidedGeometry) == 2);
+static_assert(static_cast<int>(NumericStatus::kOk) == 0 &&
+              static_cast<int>(NumericStatus::kAmbiguousRank) == 1 &&
+              static_cast<int>(NumericStatus::kNoGeometry) == 2 &&
+              static_cast<int>(NumericStatus::kWalkFailed) == 3);
+static_assert(static_cast<int>(MobilityClass::kRegular) == 0 &&
+              static_cast<int>(MobilityClass::kShaky) == 1 &&
+              static_cast<int>(MobilityClass::kSingular) == 2);
+
 void CheckRange(int value, int low, int high, const char* field) {
   if (value < low || value > high) {
     throw Error(fmt::format("mechanism row: {} {} outside the catalogue's range {}..{}", field,

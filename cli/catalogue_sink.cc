@@ -15,26 +15,6 @@ namespace pocsynth::cli {
 static_assert(engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask) &&
               !engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask << 1));
 
-// The catalogue's enums mirror the engine's value for value (and the
-// poc_statuses / numeric_statuses / mobility_classes tables): the casts below
-// rely on it.
-template <typename A, typename B>
-constexpr bool SameValue(A a, B b) {
-  return static_cast<int>(a) == static_cast<int>(b);
-}
-static_assert(SameValue(catalog::PocStatus::kDecided, engine::PocStatus::kDecided) &&
-              SameValue(catalog::PocStatus::kDegenerateLeg, engine::PocStatus::kDegenerateLeg) &&
-              SameValue(catalog::PocStatus::kUndecidedGeometry,
-                        engine::PocStatus::kUndecidedGeometry));
-static_assert(SameValue(catalog::NumericStatus::kOk, engine::NumericStatus::kOk) &&
-              SameValue(catalog::NumericStatus::kAmbiguousRank,
-                        engine::NumericStatus::kAmbiguousRank) &&
-              SameValue(catalog::NumericStatus::kNoGeometry, engine::NumericStatus::kNoGeometry) &&
-              SameValue(catalog::NumericStatus::kWalkFailed, engine::NumericStatus::kWalkFailed));
-static_assert(SameValue(catalog::MobilityClass::kRegular, engine::MobilityClass::kRegular) &&
-              SameValue(catalog::MobilityClass::kShaky, engine::MobilityClass::kShaky) &&
-              SameValue(catalog::MobilityClass::kSingular, engine::MobilityClass::kSingular));
-
 std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer, const JobLegs& legs) {
   std::vector<std::int64_t> ids;
   ids.reserve(legs.generated.size());
@@ -62,8 +42,8 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
   row.t = item.t;
   row.r = item.r;
   for (int j = 0; j < item.loop_count; ++j) row.loop_xi.push_back(item.xi[j]);
-  row.status = static_cast<catalog::PocStatus>(item.status);
-  row.mobility.mobility_class = static_cast<catalog::MobilityClass>(item.mobility_class);
+  row.status = item.status;
+  row.mobility.mobility_class = item.mobility_class;
   row.mobility.instantaneous_dof = item.instantaneous_dof;
   row.mobility.instantaneous_t = item.instantaneous_t;
   row.mobility.instantaneous_r = item.instantaneous_r;
@@ -80,7 +60,7 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
     numeric.full_cycle = item.full_cycle;
     numeric.agrees = item.agrees;
     numeric.compared = item.compared;
-    numeric.status = static_cast<catalog::NumericStatus>(item.numeric_status);
+    numeric.status = item.numeric_status;
     row.numeric = numeric;
   }
   if (item.actuation_run) {

@@ -16,19 +16,11 @@
 #include "engine/actuation.h"
 #include "engine/engine_agreement.h"
 #include "engine/error.h"
+#include "engine/finite_mobility.h"
 
 namespace pocsynth::cli {
 
 namespace {
-
-const char* MobilityClassName(catalog::MobilityClass mobility_class) {
-  switch (mobility_class) {
-    case catalog::MobilityClass::kRegular: return "regular";
-    case catalog::MobilityClass::kShaky: return "shaky";
-    case catalog::MobilityClass::kSingular: return "singular";
-  }
-  return "?";
-}
 
 std::string CsvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -116,7 +108,7 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                         {"joints", m.joints}};
   const catalog::MobilityRow& mobility = m.mobility;
   out["mobility"] = {
-      {"class", MobilityClassName(mobility.mobility_class)},
+      {"class", engine::MobilityClassName(mobility.mobility_class)},
       {"instantaneous",
        {{"dof", mobility.instantaneous_dof},
         {"t", mobility.instantaneous_t},
@@ -135,8 +127,7 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                       {"full_cycle", m.numeric->full_cycle},
                       {"agrees", m.numeric->agrees},
                       {"compared", m.numeric->compared},
-                      {"status", engine::NumericStatusName(
-                                     static_cast<engine::NumericStatus>(m.numeric->status))},
+                      {"status", engine::NumericStatusName(m.numeric->status)},
                       {"verdict", engine::VerdictText(verdict)}};
   }
   out["actuation"] = ActuationJsonOf(m);
@@ -151,8 +142,8 @@ std::string MobilityNote(const catalog::MobilityRow& mobility) {
   if (!mobility.decided) return "; finite mobility undecided: first-order figures";
   std::string note;
   if (mobility.mobility_class != catalog::MobilityClass::kRegular) {
-    note = fmt::format("; {}: {} instantaneous DOF {}", MobilityClassName(mobility.mobility_class),
-                       mobility.instantaneous_dof,
+    note = fmt::format("; {}: {} instantaneous DOF {}",
+                       engine::MobilityClassName(mobility.mobility_class), mobility.instantaneous_dof,
                        engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r));
   }
   if (mobility.leaves_mode) note += "; operation mode of the relations, can leave it here";
@@ -165,8 +156,7 @@ std::string NumericText(const catalog::MechanismRow& m) {
   const engine::Verdict verdict = VerdictOfRow(*m.numeric);
   if (verdict == engine::Verdict::kNotCompared) {
     return fmt::format("{}: {}", engine::VerdictText(verdict),
-                       engine::NotComparedReason(
-                           static_cast<engine::NumericStatus>(m.numeric->status)));
+                       engine::NotComparedReason(m.numeric->status));
   }
   return fmt::format("numeric DOF {} {}, {}", m.numeric->dof,
                      engine::MotionLabel(m.numeric->t, m.numeric->r),
@@ -258,7 +248,7 @@ void PrintCsvRow(const catalog::CatalogueEntry& e) {
     std::cout << ",,,,,";
   }
   const catalog::MobilityRow& mobility = m.mobility;
-  std::cout << fmt::format("{},{},{},{},{},{},", MobilityClassName(mobility.mobility_class),
+  std::cout << fmt::format("{},{},{},{},{},{},", engine::MobilityClassName(mobility.mobility_class),
                            mobility.instantaneous_dof, mobility.instantaneous_t,
                            mobility.instantaneous_r, mobility.internal_dof, mobility.pure ? 1 : 0);
   const RowActuation a = RowActuationOf(m);

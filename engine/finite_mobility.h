@@ -10,23 +10,11 @@
 
 #include "engine/geometric_realisation.h"
 #include "engine/mechanism.h"
+#include "engine/result_status.h"
 
 namespace pocsynth::engine {
 
-/// How the reference configuration q0 sits in the configuration space V.
-enum class MobilityClass : std::uint8_t {
-  /// The instantaneous analysis equals the finite one: V is smooth at q0 with
-  /// the closure kernel as its tangent space.
-  kRegular = 0,
-  /// The instantaneous DOF exceeds the finite DOF at the regular
-  /// configurations too (an infinitesimally mobile structure, or a motion
-  /// whose closure Jacobian is rank-deficient all along it).
-  kShaky = 1,
-  /// q0 is a singularity of V: nearby configurations of the motion have a
-  /// smaller instantaneous DOF than q0.
-  kSingular = 2,
-};
-/// "regular", "shaky", "singular".
+/// "regular", "shaky", "singular" (MobilityClass: engine/result_status.h).
 const char* MobilityClassName(MobilityClass mobility_class);
 
 /// Which test decided the finite result.

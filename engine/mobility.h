@@ -11,22 +11,13 @@
 #include "engine/geometric_realisation.h"
 #include "engine/leg_poc.h"
 #include "engine/mechanism.h"
+#include "engine/result_status.h"
 #include "engine/subspace.h"
 
 namespace pocsynth::engine {
 
-/// Whether the rules decided the result (tier-3 outcome, never an exception).
-enum class PocStatus : std::uint8_t {
-  kDecided,
-  /// A leg has fewer independent outputs than joints (its joints are not
-  /// independent; the DOF counts the idle motion).
-  kDegenerateLeg,
-  /// No realisation of the relations avoided every relation the closure does
-  /// not state: the relations leave a choice (e.g. X _|_ A, B and Y _|_ A, B
-  /// with nothing saying whether A || B or X || Y) and the result depends on
-  /// it.
-  kUndecidedGeometry,
-};
+/// "decided", "degenerate-leg", "undecided-geometry" (PocStatus:
+/// engine/result_status.h).
 const char* PocStatusName(PocStatus status);
 
 /// Number of independent displacement equations of one loop, eq. (6).

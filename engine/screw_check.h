@@ -14,6 +14,7 @@
 #include "engine/geometric_realisation.h"
 #include "engine/loop_kinematics.h"
 #include "engine/mechanism.h"
+#include "engine/result_status.h"
 
 namespace pocsynth::engine {
 
@@ -34,21 +35,8 @@ inline constexpr double kWalkRelationTolerance = 1e-7;
 
 inline constexpr std::uint64_t kDefaultNumericSeed = 0x5c4e3;
 
-/// Outcome of the check (tier-3 data, never an exception).
-enum class NumericStatus : std::uint8_t {
-  kOk,
-  /// Every realisation tried had a singular-value gap below the minimum.
-  kAmbiguousRank,
-  /// No generic realisation: every sample showed a relation between two axes
-  /// that the closure does not imply (`detail` names it). The numbers are
-  /// those of the last sample, for diagnosis only.
-  kNoGeometry,
-  /// The finite-motion walk could not be completed at any step size (Newton
-  /// did not converge, strayed from the kernel direction, or the rank at the
-  /// walked pose stayed ambiguous); the reference-pose results stand,
-  /// `full_cycle` is false.
-  kWalkFailed,
-};
+/// "ok", "ambiguous-rank", "no-generic-geometry", "walk-failed"
+/// (NumericStatus: engine/result_status.h).
 const char* NumericStatusName(NumericStatus status);
 
 struct NumericOptions {

@@ -13,6 +13,9 @@
 #include "catalog/catalogue_writer.h"
 #include "catalog/database.h"
 #include "catalog/statement.h"
+#include "engine/finite_mobility.h"
+#include "engine/mobility.h"
+#include "engine/screw_check.h"
 #include "tests/catalog/catalogue_fixtures.h"
 
 namespace pocsynth::catalog {
@@ -55,6 +58,44 @@ TEST(CatalogSchema, CreatesVersionOneAndIsIdempotent) {
   Statement arrangements(db, "SELECT group_concat(name, ',') FROM (SELECT name FROM arrangements ORDER BY id)");
   arrangements.Step();
   EXPECT_EQ(arrangements.ColumnText(0), "general,parallel,coplanar,concurrent,orthogonal");
+}
+
+/// "id=name" of every row of a table with columns id and name, by id.
+std::vector<std::string> IdNames(Database& db, const std::string& table) {
+  std::vector<std::string> rows;
+  Statement select(db, "SELECT id, name FROM " + table + " ORDER BY id");
+  while (select.Step()) {
+    rows.push_back(std::to_string(select.ColumnInt(0)) + "=" + select.ColumnText(1));
+  }
+  return rows;
+}
+
+/// "value=name" of engine enum values, named by the engine.
+template <typename Enum, typename Name>
+std::vector<std::string> ValueNames(std::initializer_list<Enum> values, Name name) {
+  std::vector<std::string> rows;
+  for (Enum value : values) {
+    rows.push_back(std::to_string(static_cast<int>(value)) + "=" + name(value));
+  }
+  return rows;
+}
+
+/// The catalogue stores the engine's status enums as they are: each value is
+/// the id of the table row of its name, and the tables hold no other row.
+TEST(CatalogSchema, StatusTablesNameTheEngineValues) {
+  Database db(":memory:");
+  ApplySchema(db);
+  EXPECT_EQ(IdNames(db, "poc_statuses"),
+            ValueNames({PocStatus::kDecided, PocStatus::kDegenerateLeg,
+                        PocStatus::kUndecidedGeometry},
+                       engine::PocStatusName));
+  EXPECT_EQ(IdNames(db, "numeric_statuses"),
+            ValueNames({NumericStatus::kOk, NumericStatus::kAmbiguousRank,
+                        NumericStatus::kNoGeometry, NumericStatus::kWalkFailed},
+                       engine::NumericStatusName));
+  EXPECT_EQ(IdNames(db, "mobility_classes"),
+            ValueNames({MobilityClass::kRegular, MobilityClass::kShaky, MobilityClass::kSingular},
+                       engine::MobilityClassName));
 }
 
 /// The readable view and the reader give the same notation and label.
