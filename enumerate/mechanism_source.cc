@@ -7,10 +7,6 @@
 
 namespace pocsynth::enumerate {
 
-namespace {
-constexpr std::uint64_t kPresetPairs = kPresets.size() * kPresets.size();
-}
-
 LegSummary SummariseLeg(const engine::LegSpec& leg) {
   engine::MechanismSpec single;
   single.legs.push_back(leg);

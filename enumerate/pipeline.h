@@ -10,13 +10,14 @@
 
 #include "enumerate/mechanism_analysis.h"
 #include "enumerate/mechanism_source.h"
+#include "enumerate/work_item.h"
 
 namespace pocsynth::enumerate {
 
 /// Every group of a source (the preset pairs of one leg and leg count) is
 /// aligned to this many items, and batches are multiples of it, so that a
 /// resume point or a shard boundary never splits a group.
-inline constexpr std::uint64_t kGroupAlignment = 25;
+inline constexpr std::uint64_t kGroupAlignment = kPresetPairs;
 
 /// Receives analysed batches in item order, on one thread at a time.
 class BatchSink {

@@ -31,5 +31,7 @@ inline constexpr std::array<engine::ArrangementPreset, 5> kPresets = {
     engine::ArrangementPreset::kGeneral, engine::ArrangementPreset::kParallel,
     engine::ArrangementPreset::kCoplanar, engine::ArrangementPreset::kConcurrent,
     engine::ArrangementPreset::kOrthogonal};
+/// The (base, platform) pairs of kPresets: the items of one group.
+inline constexpr std::uint64_t kPresetPairs = kPresets.size() * kPresets.size();
 
 }  // namespace pocsynth::enumerate
