@@ -143,7 +143,8 @@ std::string MobilityNote(const catalog::MobilityRow& mobility) {
   std::string note;
   if (mobility.mobility_class != catalog::MobilityClass::kRegular) {
     note = fmt::format("; {}: {} instantaneous DOF {}",
-                       engine::MobilityClassName(mobility.mobility_class), mobility.instantaneous_dof,
+                       engine::MobilityClassName(mobility.mobility_class),
+                       mobility.instantaneous_dof,
                        engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r));
   }
   if (mobility.leaves_mode) note += "; operation mode of the relations, can leave it here";
