@@ -39,11 +39,17 @@ struct QuerySql {
   std::vector<SqlValue> values;
 };
 
-/// The POC method's overconstraints of a row, 6 (k - 1) - sum xi_Lj, from
-/// the packed code (the expression of the mechanisms_unpacked view).
-constexpr const char* kOverconstraintsSql =
-    "(6 * ((code & 7) - 1) - ((code >> 31) & 7) - ((code >> 34) & 7) - ((code >> 37) & 7)"
-    " - ((code >> 40) & 7) - ((code >> 43) & 7))";
+/// A field of mechanisms.code in SQL, "((code >> 13) & 31)".
+std::string CodeSql(BitField field) { return FieldSql(field, "code"); }
+
+/// The POC method's overconstraints of a row, 6 (k - 1) - sum xi_Lj (6
+/// equations per loop, eq. (6)), from the packed code (the expression of the
+/// mechanisms_unpacked view).
+std::string OverconstraintsSql() {
+  std::string sql = fmt::format("(6 * ({} - 1)", CodeSql(code_bits::kLegCount));
+  for (int j = 0; j + 1 < kMaxLegs; ++j) sql += " - " + CodeSql(code_bits::Xi(j));
+  return sql + ")";
+}
 
 /// Prismatic joints of leg `l` (a legs row): its canonical chain writes every
 /// joint as one letter R or P, and the `; i OP j` clauses hold no letter.
@@ -67,34 +73,34 @@ std::string LettersSql(const std::string& l) {
 /// its leg set.
 std::string RowPrismaticSql() {
   return fmt::format(
-      "(CASE WHEN leg_ref > 0 THEN (code & 7) * (SELECT {0} FROM legs AS l WHERE l.id = "
+      "(CASE WHEN leg_ref > 0 THEN {1} * (SELECT {0} FROM legs AS l WHERE l.id = "
       "leg_ref) ELSE (SELECT sum({0}) FROM leg_sets AS s, json_each(s.legs) AS j JOIN legs AS "
       "l ON l.id = j.value WHERE s.id = -leg_ref) END)",
-      PrismaticSql("l"));
+      PrismaticSql("l"), CodeSql(code_bits::kLegCount));
 }
 
 /// mechanisms.actuation (row_codec.h's actuation_bits; k = code & 7): the
 /// scheme count, after the best scheme's 3k (positions) or 6k (mask) bits.
-constexpr const char* kSchemeCountSql =
-    "((actuation >> (2 + (CASE WHEN actuation & 2 THEN 6 ELSE 3 END) * (code & 7))) & 65535)";
+std::string SchemeCountSql() {
+  namespace bits = actuation_bits;
+  return fmt::format("((actuation >> ({} + (CASE WHEN {} THEN {} ELSE {} END) * {})) & {})",
+                     bits::kBest, FieldSql(bits::kMaskForm, "actuation"), bits::kMaskBits,
+                     bits::kPositionBits, CodeSql(code_bits::kLegCount),
+                     BitField{0, bits::kSchemeBits}.Mask());
+}
 /// The best scheme drives first joints only (motors on the base): by
 /// positions, every leg's position 0 (none) or 1; as a mask, no bit outside
 /// the first joints. Bits beyond the scheme (the count) are masked off.
-constexpr const char* kBaseActuatedSql =
-    "(CASE WHEN actuation & 2 = 0 "
-    "THEN ((actuation >> 2) & ((1 << (3 * (code & 7))) - 1) & 224694) = 0 "
-    "ELSE ((actuation >> 2) & ((1 << (6 * (code & 7))) - 1) & ~1090785345) = 0 END)";
-static_assert(actuation_bits::kBest == 2 && actuation_bits::kMaskForm == 1 &&
-              actuation_bits::kSchemeBits == 16 &&
-              actuation_bits::kFirstJointsMask == 1090785345 &&
-              actuation_bits::kBeyondFirstPositions == 224694);
-
-// The SQL of this file writes mechanisms.code's fields as literal shifts
-// (readable next to schema/catalogue.sql's views); they are row_codec.h's.
-static_assert(code_bits::kLegCount == 0 && code_bits::kR == 9 && code_bits::kT == 11 &&
-              code_bits::kDof == 13 && code_bits::kBase == 18 && code_bits::kPlatform == 21 &&
-              code_bits::kChecked == 26 && code_bits::kFullCycle == 29 &&
-              code_bits::kAgrees == 30 && code_bits::kXi == 31);
+std::string BaseActuatedSql() {
+  namespace bits = actuation_bits;
+  const std::string k = CodeSql(code_bits::kLegCount);
+  return fmt::format(
+      "(CASE WHEN {0} = 0 "
+      "THEN ((actuation >> {1}) & ((1 << ({2} * {3})) - 1) & {4}) = 0 "
+      "ELSE ((actuation >> {1}) & ((1 << ({5} * {3})) - 1) & ~{6}) = 0 END)",
+      FieldSql(bits::kMaskForm, "actuation"), bits::kBest, bits::kPositionBits, k,
+      bits::kBeyondFirstPositions, bits::kMaskBits, bits::kFirstJointsMask);
+}
 
 QuerySql BuildQuery(const Filter& filter) {
   QuerySql query;
@@ -106,50 +112,51 @@ QuerySql BuildQuery(const Filter& filter) {
     const std::int64_t low = PocKey(*filter.t, *filter.r, 0, 0);
     terms.push_back("poc_key BETWEEN ? AND ?");
     query.values.push_back(low);
-    query.values.push_back(low + (std::int64_t{1} << code_bits::kR) - 1);
+    query.values.push_back(low + (std::int64_t{1} << code_bits::kR.shift) - 1);
   } else if (filter.t) {
     const std::int64_t low = PocKey(*filter.t, 0, 0, 0);
     terms.push_back("poc_key BETWEEN ? AND ?");
     query.values.push_back(low);
-    query.values.push_back(low + (std::int64_t{1} << code_bits::kT) - 1);
+    query.values.push_back(low + (std::int64_t{1} << code_bits::kT.shift) - 1);
   } else if (filter.r) {
-    terms.push_back("((code >> 9) & 3) = ?");
+    terms.push_back(CodeSql(code_bits::kR) + " = ?");
     query.values.push_back(std::int64_t{*filter.r});
   }
   if (filter.legs) {
     // Written on poc_key when the index is used, so SQLite tests it on the
     // index entry before reading the row.
-    terms.push_back(filter.t ? "(poc_key & 7) = ?" : "(code & 7) = ?");
+    terms.push_back(FieldSql(code_bits::kLegCount, filter.t ? "poc_key" : "code") + " = ?");
     query.values.push_back(std::int64_t{*filter.legs});
   }
   if (filter.dof) {
-    terms.push_back("((code >> 13) & 31) = ?");
+    terms.push_back(CodeSql(code_bits::kDof) + " = ?");
     query.values.push_back(std::int64_t{*filter.dof});
   }
-  if (filter.mobile_only) terms.push_back("((code >> 13) & 31) > 0");
+  if (filter.mobile_only) terms.push_back(CodeSql(code_bits::kDof) + " > 0");
   // mechanisms.motion, bits of row_codec.h's motion_bits.
   if (filter.regular_only) {
     // Regular and decided: an undecided finite analysis keeps class 0.
-    terms.push_back(fmt::format("((motion >> {}) & 3) = 0 AND ((motion >> {}) & 1) = 0",
-                                motion_bits::kClass, motion_bits::kUndecided));
+    terms.push_back(fmt::format("{} = 0 AND {} = 0", FieldSql(motion_bits::kClass, "motion"),
+                                FieldSql(motion_bits::kUndecided, "motion")));
   }
-  if (filter.pure_only) terms.push_back(fmt::format("((motion >> {}) & 1) = 1", motion_bits::kPure));
+  if (filter.pure_only) terms.push_back(FieldSql(motion_bits::kPure, "motion") + " = 1");
   // mechanisms.actuation, bits of row_codec.h's actuation_bits: decided, with
   // a valid scheme (a NULL actuation, not checked, fails both).
   if (filter.actuated_any || filter.actuated_base) {
-    terms.push_back(fmt::format("(actuation & 1) = 0 AND {} > 0", kSchemeCountSql));
+    const std::string undecided = FieldSql(actuation_bits::kUndecided, "actuation");
+    terms.push_back(fmt::format("{} = 0 AND {} > 0", undecided, SchemeCountSql()));
   }
-  if (filter.actuated_base) terms.push_back(std::string(kBaseActuatedSql));
+  if (filter.actuated_base) terms.push_back(BaseActuatedSql());
   if (filter.max_overconstraints) {
-    terms.push_back(std::string(kOverconstraintsSql) + " <= ?");
+    terms.push_back(OverconstraintsSql() + " <= ?");
     query.values.push_back(std::int64_t{*filter.max_overconstraints});
   }
   if (filter.base) {
-    terms.push_back("((code >> 18) & 7) = ?");
+    terms.push_back(CodeSql(code_bits::kBase) + " = ?");
     query.values.push_back(static_cast<std::int64_t>(*filter.base));
   }
   if (filter.platform) {
-    terms.push_back("((code >> 21) & 7) = ?");
+    terms.push_back(CodeSql(code_bits::kPlatform) + " = ?");
     query.values.push_back(static_cast<std::int64_t>(*filter.platform));
   }
   // Conditions on every leg: on the leg of a symmetric row, on each leg of a
@@ -188,16 +195,18 @@ QuerySql BuildQuery(const Filter& filter) {
   if (filter.order == Order::kId) {
     query.order = " ORDER BY id";
   } else {
-    // code & 511 is joints * 8 + k: fewest joints, then fewest legs (the
-    // index order when t and r are fixed: SQLite sorts only within each
-    // index group, and stops early under a LIMIT). Then the tie-breakers of
-    // Order::kSimplestFirst: prismatic joints, overconstraints, agreeing
-    // full-cycle rows (bits 26, 29, 30 all set), general base, general
-    // platform.
-    query.order = fmt::format(
-        " ORDER BY {}, {}, {}, ((code >> 26) & 1) * ((code >> 29) & 1) * ((code >> 30) & 1) "
-        "DESC, ((code >> 18) & 7) <> 0, ((code >> 21) & 7) <> 0, id",
-        motion ? "poc_key" : "code & 511", RowPrismaticSql(), kOverconstraintsSql);
+    // The bits below t and r are joints * 8 + k: fewest joints, then fewest
+    // legs (the index order when t and r are fixed: SQLite sorts only within
+    // each index group, and stops early under a LIMIT). Then the tie-breakers
+    // of Order::kSimplestFirst: prismatic joints, overconstraints, agreeing
+    // full-cycle rows (checked, full cycle and agrees all set), general base,
+    // general platform.
+    const BitField joints_then_legs{0, code_bits::kJoints.End()};
+    query.order = fmt::format(" ORDER BY {}, {}, {}, {} * {} * {} DESC, {} <> 0, {} <> 0, id",
+                              motion ? "poc_key" : CodeSql(joints_then_legs), RowPrismaticSql(),
+                              OverconstraintsSql(), CodeSql(code_bits::kChecked),
+                              CodeSql(code_bits::kFullCycle), CodeSql(code_bits::kAgrees),
+                              CodeSql(code_bits::kBase), CodeSql(code_bits::kPlatform));
   }
   return query;
 }
@@ -438,8 +447,8 @@ std::vector<LabelCount> CatalogueReader::CountByLabel() {
   std::map<std::pair<int, int>, std::int64_t> counts;
   while (select.Step()) {
     const std::int64_t key = select.ColumnInt64(0);
-    const int t = static_cast<int>((key >> code_bits::kT) & 3);
-    const int r = static_cast<int>((key >> code_bits::kR) & 3);
+    const int t = static_cast<int>(code_bits::kT.Get(key));
+    const int r = static_cast<int>(code_bits::kR.Get(key));
     counts[{t, r}] += select.ColumnInt64(1);
   }
   std::vector<LabelCount> result;

@@ -42,11 +42,12 @@ int Arrangement(engine::ArrangementPreset preset, const char* field) {
   return static_cast<int>(preset);
 }
 
-std::int64_t Field(std::int64_t code, int shift, int width) {
-  return (code >> shift) & ((std::int64_t{1} << width) - 1);
-}
-
 }  // namespace
+
+std::string FieldSql(BitField field, std::string_view column) {
+  if (field.shift == 0) return fmt::format("({} & {})", column, field.Mask());
+  return fmt::format("(({} >> {}) & {})", column, field.shift, field.Mask());
+}
 
 std::int64_t PackMechanismCode(const MechanismRow& row, int joints) {
   const int k = row.leg_count();
@@ -61,13 +62,13 @@ std::int64_t PackMechanismCode(const MechanismRow& row, int joints) {
   }
   CheckRange(static_cast<int>(row.status), 0, 2, "status");
   std::int64_t code = PocKey(row.t, row.r, joints, k);
-  code |= std::int64_t{row.dof} << bits::kDof;
-  code |= std::int64_t{Arrangement(row.base, "base")} << bits::kBase;
-  code |= std::int64_t{Arrangement(row.platform, "platform")} << bits::kPlatform;
-  code |= std::int64_t{static_cast<int>(row.status)} << bits::kStatus;
+  code |= bits::kDof.Put(row.dof);
+  code |= bits::kBase.Put(Arrangement(row.base, "base"));
+  code |= bits::kPlatform.Put(Arrangement(row.platform, "platform"));
+  code |= bits::kStatus.Put(static_cast<int>(row.status));
   for (int j = 0; j < k - 1; ++j) {
     CheckRange(row.loop_xi[j], 0, 6, "loop xi");
-    code |= std::int64_t{row.loop_xi[j]} << (bits::kXi + 3 * j);
+    code |= bits::Xi(j).Put(row.loop_xi[j]);
   }
   if (row.numeric) {
     const NumericRow& numeric = *row.numeric;
@@ -75,15 +76,15 @@ std::int64_t PackMechanismCode(const MechanismRow& row, int joints) {
     CheckRange(numeric.t, 0, 3, "numeric t");
     CheckRange(numeric.r, 0, 3, "numeric r");
     CheckRange(static_cast<int>(numeric.status), 0, 3, "numeric status");
-    code |= std::int64_t{1} << bits::kChecked;
-    code |= std::int64_t{static_cast<int>(numeric.status)} << bits::kNumericStatus;
-    code |= std::int64_t{numeric.full_cycle} << bits::kFullCycle;
-    code |= std::int64_t{numeric.agrees} << bits::kAgrees;
+    code |= bits::kChecked.Put(1);
+    code |= bits::kNumericStatus.Put(static_cast<int>(numeric.status));
+    code |= bits::kFullCycle.Put(numeric.full_cycle);
+    code |= bits::kAgrees.Put(numeric.agrees);
     // Stored as differences from the rules' values: zero, and so absent from
     // the stored integer's high bytes, whenever the two agree.
-    code |= std::int64_t{(numeric.dof - row.dof) & 31} << bits::kNumericDof;
-    code |= std::int64_t{(numeric.t - row.t) & 3} << bits::kNumericT;
-    code |= std::int64_t{(numeric.r - row.r) & 3} << bits::kNumericR;
+    code |= bits::kNumericDof.Put((numeric.dof - row.dof) & bits::kNumericDof.Mask());
+    code |= bits::kNumericT.Put((numeric.t - row.t) & bits::kNumericT.Mask());
+    code |= bits::kNumericR.Put((numeric.r - row.r) & bits::kNumericR.Mask());
   }
   return code;
 }
@@ -96,56 +97,61 @@ std::int64_t PackMotionCode(const MechanismRow& row) {
   CheckRange(m.instantaneous_t, 0, 3, "instantaneous t");
   CheckRange(m.instantaneous_r, 0, 3, "instantaneous r");
   CheckRange(m.internal_dof, 0, kMaxDof, "internal dof");
-  std::int64_t code = std::int64_t{static_cast<int>(m.mobility_class)} << bits::kClass;
-  code |= std::int64_t{m.pure} << bits::kPure;
-  code |= std::int64_t{(m.instantaneous_dof - row.dof) & 31} << bits::kInstantaneousDof;
-  code |= std::int64_t{(m.instantaneous_t - row.t) & 3} << bits::kInstantaneousT;
-  code |= std::int64_t{(m.instantaneous_r - row.r) & 3} << bits::kInstantaneousR;
-  code |= std::int64_t{m.internal_dof} << bits::kInternalDof;
-  if (row.numeric) code |= std::int64_t{row.numeric->compared} << bits::kCompared;
-  code |= std::int64_t{!m.decided} << bits::kUndecided;
-  code |= std::int64_t{m.leaves_mode} << bits::kLeavesMode;
-  code |= std::int64_t{!m.keeps_relations} << bits::kBreaksRelations;
+  std::int64_t code = bits::kClass.Put(static_cast<int>(m.mobility_class));
+  code |= bits::kPure.Put(m.pure);
+  code |= bits::kInstantaneousDof.Put((m.instantaneous_dof - row.dof) &
+                                      bits::kInstantaneousDof.Mask());
+  code |= bits::kInstantaneousT.Put((m.instantaneous_t - row.t) & bits::kInstantaneousT.Mask());
+  code |= bits::kInstantaneousR.Put((m.instantaneous_r - row.r) & bits::kInstantaneousR.Mask());
+  code |= bits::kInternalDof.Put(m.internal_dof);
+  if (row.numeric) code |= bits::kCompared.Put(row.numeric->compared);
+  code |= bits::kUndecided.Put(!m.decided);
+  code |= bits::kLeavesMode.Put(m.leaves_mode);
+  code |= bits::kBreaksRelations.Put(!m.keeps_relations);
   return code;
 }
 
 void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   namespace bits = motion_bits;
   MobilityRow& m = row.mobility;
-  m.mobility_class = static_cast<MobilityClass>(Field(motion, bits::kClass, 2));
-  m.pure = Field(motion, bits::kPure, 1) != 0;
-  m.instantaneous_dof = static_cast<int>((row.dof + Field(motion, bits::kInstantaneousDof, 5)) & 31);
-  m.instantaneous_t = static_cast<int>((row.t + Field(motion, bits::kInstantaneousT, 2)) & 3);
-  m.instantaneous_r = static_cast<int>((row.r + Field(motion, bits::kInstantaneousR, 2)) & 3);
-  m.internal_dof = static_cast<int>(Field(motion, bits::kInternalDof, 5));
-  m.decided = Field(motion, bits::kUndecided, 1) == 0;
-  m.leaves_mode = Field(motion, bits::kLeavesMode, 1) != 0;
-  m.keeps_relations = Field(motion, bits::kBreaksRelations, 1) == 0;
-  if (row.numeric) row.numeric->compared = Field(motion, bits::kCompared, 1) != 0;
+  m.mobility_class = static_cast<MobilityClass>(bits::kClass.Get(motion));
+  m.pure = bits::kPure.Get(motion) != 0;
+  m.instantaneous_dof = static_cast<int>((row.dof + bits::kInstantaneousDof.Get(motion)) &
+                                         bits::kInstantaneousDof.Mask());
+  m.instantaneous_t = static_cast<int>((row.t + bits::kInstantaneousT.Get(motion)) &
+                                       bits::kInstantaneousT.Mask());
+  m.instantaneous_r = static_cast<int>((row.r + bits::kInstantaneousR.Get(motion)) &
+                                       bits::kInstantaneousR.Mask());
+  m.internal_dof = static_cast<int>(bits::kInternalDof.Get(motion));
+  m.decided = bits::kUndecided.Get(motion) == 0;
+  m.leaves_mode = bits::kLeavesMode.Get(motion) != 0;
+  m.keeps_relations = bits::kBreaksRelations.Get(motion) == 0;
+  if (row.numeric) row.numeric->compared = bits::kCompared.Get(motion) != 0;
 }
 
 std::optional<std::int64_t> PackActuationCode(const MechanismRow& row) {
   namespace bits = actuation_bits;
   if (!row.actuation) return std::nullopt;
   const ActuationRow& a = *row.actuation;
-  if (!a.decided) return std::int64_t{1} << bits::kUndecided;
+  if (!a.decided) return bits::kUndecided.Put(1);
   CheckRange(a.schemes, 0, kMaxStoredSchemes, "scheme count");
   const int k = row.leg_count();
-  if (a.best >> (6 * k) != 0) {
+  const BitField mask_leg{0, bits::kMaskBits};
+  if (a.best >> (bits::kMaskBits * k) != 0) {
     throw Error(fmt::format("mechanism row: best scheme {:#x} drives a joint beyond leg {}", a.best,
                             k));
   }
   std::int64_t positions = 0;
   bool one_per_leg = true;
   for (int l = 0; l < k; ++l) {
-    const unsigned leg = static_cast<unsigned>((a.best >> (6 * l)) & 63);
+    const unsigned leg = static_cast<unsigned>(
+        (a.best >> (bits::kMaskBits * l)) & static_cast<std::uint64_t>(mask_leg.Mask()));
     if ((leg & (leg - 1)) != 0) one_per_leg = false;  // two or more joints
-    if (leg != 0) positions |= std::int64_t{std::countr_zero(leg) + 1} << (3 * l);
+    if (leg != 0) positions |= std::int64_t{std::countr_zero(leg) + 1} << (bits::kPositionBits * l);
   }
-  const int best_bits = (one_per_leg ? 3 : 6) * k;
   const std::int64_t best = one_per_leg ? positions : static_cast<std::int64_t>(a.best);
-  return (std::int64_t{!one_per_leg} << bits::kMaskForm) | (best << bits::kBest) |
-         (std::int64_t{a.schemes} << (bits::kBest + best_bits));
+  return bits::kMaskForm.Put(!one_per_leg) | bits::Best(!one_per_leg, k).Put(best) |
+         bits::Schemes(!one_per_leg, k).Put(a.schemes);
 }
 
 void UnpackActuationCode(std::optional<std::int64_t> actuation, MechanismRow& row) {
@@ -153,45 +159,46 @@ void UnpackActuationCode(std::optional<std::int64_t> actuation, MechanismRow& ro
   row.actuation.reset();
   if (!actuation) return;
   ActuationRow a;
-  a.decided = Field(*actuation, bits::kUndecided, 1) == 0;
-  const bool mask_form = Field(*actuation, bits::kMaskForm, 1) != 0;
+  a.decided = bits::kUndecided.Get(*actuation) == 0;
+  const bool mask_form = bits::kMaskForm.Get(*actuation) != 0;
   const int k = row.leg_count();
-  const int best_bits = (mask_form ? 6 : 3) * k;
-  const std::int64_t best = Field(*actuation, bits::kBest, best_bits);
-  a.schemes = static_cast<int>(Field(*actuation, bits::kBest + best_bits, bits::kSchemeBits));
+  const std::int64_t best = bits::Best(mask_form, k).Get(*actuation);
+  a.schemes = static_cast<int>(bits::Schemes(mask_form, k).Get(*actuation));
   if (mask_form) {
     a.best = static_cast<std::uint64_t>(best);
   } else {
+    const BitField position_leg{0, bits::kPositionBits};
     for (int l = 0; l < k; ++l) {
-      const int position = static_cast<int>((best >> (3 * l)) & 7);
-      if (position != 0) a.best |= std::uint64_t{1} << (6 * l + position - 1);
+      const int position = static_cast<int>(position_leg.Get(best >> (bits::kPositionBits * l)));
+      if (position != 0) a.best |= std::uint64_t{1} << (bits::kMaskBits * l + position - 1);
     }
   }
   row.actuation = a;
 }
 
 int UnpackMechanismCode(std::int64_t code, MechanismRow& row) {
-  const int k = static_cast<int>(Field(code, bits::kLegCount, 3));
-  row.joints = static_cast<int>(Field(code, bits::kJoints, 6));
-  row.r = static_cast<int>(Field(code, bits::kR, 2));
-  row.t = static_cast<int>(Field(code, bits::kT, 2));
-  row.dof = static_cast<int>(Field(code, bits::kDof, 5));
-  row.base = static_cast<engine::ArrangementPreset>(Field(code, bits::kBase, 3));
-  row.platform = static_cast<engine::ArrangementPreset>(Field(code, bits::kPlatform, 3));
-  row.status = static_cast<PocStatus>(Field(code, bits::kStatus, 2));
+  const int k = static_cast<int>(bits::kLegCount.Get(code));
+  row.joints = static_cast<int>(bits::kJoints.Get(code));
+  row.r = static_cast<int>(bits::kR.Get(code));
+  row.t = static_cast<int>(bits::kT.Get(code));
+  row.dof = static_cast<int>(bits::kDof.Get(code));
+  row.base = static_cast<engine::ArrangementPreset>(bits::kBase.Get(code));
+  row.platform = static_cast<engine::ArrangementPreset>(bits::kPlatform.Get(code));
+  row.status = static_cast<PocStatus>(bits::kStatus.Get(code));
   row.loop_xi.clear();
   for (int j = 0; j + 1 < k; ++j) {
-    row.loop_xi.push_back(static_cast<int>(Field(code, bits::kXi + 3 * j, 3)));
+    row.loop_xi.push_back(static_cast<int>(bits::Xi(j).Get(code)));
   }
   row.numeric.reset();
-  if (Field(code, bits::kChecked, 1) != 0) {
+  if (bits::kChecked.Get(code) != 0) {
     NumericRow numeric;
-    numeric.status = static_cast<NumericStatus>(Field(code, bits::kNumericStatus, 2));
-    numeric.full_cycle = Field(code, bits::kFullCycle, 1) != 0;
-    numeric.agrees = Field(code, bits::kAgrees, 1) != 0;
-    numeric.dof = static_cast<int>((row.dof + Field(code, bits::kNumericDof, 5)) & 31);
-    numeric.t = static_cast<int>((row.t + Field(code, bits::kNumericT, 2)) & 3);
-    numeric.r = static_cast<int>((row.r + Field(code, bits::kNumericR, 2)) & 3);
+    numeric.status = static_cast<NumericStatus>(bits::kNumericStatus.Get(code));
+    numeric.full_cycle = bits::kFullCycle.Get(code) != 0;
+    numeric.agrees = bits::kAgrees.Get(code) != 0;
+    numeric.dof =
+        static_cast<int>((row.dof + bits::kNumericDof.Get(code)) & bits::kNumericDof.Mask());
+    numeric.t = static_cast<int>((row.t + bits::kNumericT.Get(code)) & bits::kNumericT.Mask());
+    numeric.r = static_cast<int>((row.r + bits::kNumericR.Get(code)) & bits::kNumericR.Mask());
     row.numeric = numeric;
   }
   return k;

@@ -13,43 +13,87 @@
 
 namespace pocsynth::catalog {
 
-/// Bit positions of mechanisms.code; schema/catalogue.sql documents the same
+/// A field of a packed integer column: `width` bits from bit `shift`.
+struct BitField {
+  int shift = 0;
+  int width = 0;
+  /// The field's largest value: `width` one bits.
+  constexpr std::int64_t Mask() const { return (std::int64_t{1} << width) - 1; }
+  /// One past the field's highest bit, where the next field starts.
+  constexpr int End() const { return shift + width; }
+  /// The field's value in `packed`.
+  constexpr std::int64_t Get(std::int64_t packed) const { return (packed >> shift) & Mask(); }
+  /// `value`, 0..Mask(), at the field's place.
+  constexpr std::int64_t Put(std::int64_t value) const { return value << shift; }
+};
+
+/// The SQL expression of `field` of the integer column `column`, written as
+/// schema/catalogue.sql's views write it: "((code >> 13) & 31)", and
+/// "(code & 7)" for a field at bit 0.
+std::string FieldSql(BitField field, std::string_view column);
+
+/// The fields of mechanisms.code; schema/catalogue.sql documents the same
 /// layout and its view mechanisms_unpacked decodes it (a test checks they
 /// agree).
 namespace code_bits {
-inline constexpr int kLegCount = 0;   // 3 bits
-inline constexpr int kJoints = 3;     // 6 bits
-inline constexpr int kR = 9;          // 2 bits
-inline constexpr int kT = 11;         // 2 bits
-inline constexpr int kPocKeyBits = 13;
-inline constexpr int kDof = 13;       // 5 bits
-inline constexpr int kBase = 18;      // 3 bits
-inline constexpr int kPlatform = 21;  // 3 bits
-inline constexpr int kStatus = 24;    // 2 bits
-inline constexpr int kChecked = 26;   // 1 bit
-inline constexpr int kNumericStatus = 27;  // 2 bits
-inline constexpr int kFullCycle = 29;      // 1 bit
-inline constexpr int kAgrees = 30;         // 1 bit
-inline constexpr int kXi = 31;             // 5 x 3 bits
-inline constexpr int kNumericDof = 46;     // 5 bits, minus dof, mod 32
-inline constexpr int kNumericT = 51;       // 2 bits, minus t, mod 4
-inline constexpr int kNumericR = 53;       // 2 bits, minus r, mod 4
+inline constexpr BitField kLegCount{0, 3};
+inline constexpr BitField kJoints{3, 6};
+inline constexpr BitField kR{9, 2};
+inline constexpr BitField kT{11, 2};
+/// mechanisms.poc_key is bits 0..kPocKeyBits - 1: t, r, joints, k.
+inline constexpr int kPocKeyBits = kT.End();
+inline constexpr BitField kDof{13, 5};
+inline constexpr BitField kBase{18, 3};
+inline constexpr BitField kPlatform{21, 3};
+inline constexpr BitField kStatus{24, 2};
+inline constexpr BitField kChecked{26, 1};
+inline constexpr BitField kNumericStatus{27, 2};
+inline constexpr BitField kFullCycle{29, 1};
+inline constexpr BitField kAgrees{30, 1};
+/// xi of loop j + 1, j = 0..kMaxLegs - 2.
+constexpr BitField Xi(int j) { return {31 + 3 * j, 3}; }
+inline constexpr BitField kNumericDof{46, 5};  // minus dof, mod 32
+inline constexpr BitField kNumericT{51, 2};    // minus t, mod 4
+inline constexpr BitField kNumericR{53, 2};    // minus r, mod 4
+
+// Each field starts where the one before it ends, and holds its range.
+static_assert(kLegCount.shift == 0 && kJoints.shift == kLegCount.End() &&
+              kR.shift == kJoints.End() && kT.shift == kR.End() && kDof.shift == kT.End() &&
+              kBase.shift == kDof.End() && kPlatform.shift == kBase.End() &&
+              kStatus.shift == kPlatform.End() && kChecked.shift == kStatus.End() &&
+              kNumericStatus.shift == kChecked.End() && kFullCycle.shift == kNumericStatus.End() &&
+              kAgrees.shift == kFullCycle.End() && Xi(0).shift == kAgrees.End() &&
+              kNumericDof.shift == Xi(kMaxLegs - 2).End() && kNumericT.shift == kNumericDof.End() &&
+              kNumericR.shift == kNumericT.End() && kNumericR.End() < 64);
+static_assert(kLegCount.Mask() >= kMaxLegs && kJoints.Mask() >= kMaxLegs * kMaxLegJoints &&
+              kDof.Mask() == kMaxDof && kNumericDof.Mask() == kMaxDof && kT.Mask() == 3 &&
+              kR.Mask() == 3 && Xi(0).Mask() >= 6);
 }  // namespace code_bits
 
-/// Bit positions of mechanisms.motion, the finite-mobility figures (schema
+/// The fields of mechanisms.motion, the finite-mobility figures (schema
 /// version 2): a regular row without internal DOF stores 0 or 4 (pure), which
 /// SQLite keeps in at most one byte.
 namespace motion_bits {
-inline constexpr int kClass = 0;               // 2 bits, mobility_classes.id
-inline constexpr int kPure = 2;                // 1 bit
-inline constexpr int kInstantaneousDof = 3;    // 5 bits, minus dof, mod 32
-inline constexpr int kInstantaneousT = 8;      // 2 bits, minus t, mod 4
-inline constexpr int kInstantaneousR = 10;     // 2 bits, minus r, mod 4
-inline constexpr int kInternalDof = 12;        // 5 bits
-inline constexpr int kCompared = 17;           // 1 bit, numeric check rows only
-inline constexpr int kUndecided = 18;          // 1 bit: the finite analysis did not decide
-inline constexpr int kLeavesMode = 19;         // 1 bit: an operation mode the mechanism can leave
-inline constexpr int kBreaksRelations = 20;    // 1 bit: no motion keeps the declared relations
+inline constexpr BitField kClass{0, 2};             // mobility_classes.id
+inline constexpr BitField kPure{2, 1};
+inline constexpr BitField kInstantaneousDof{3, 5};  // minus dof, mod 32
+inline constexpr BitField kInstantaneousT{8, 2};    // minus t, mod 4
+inline constexpr BitField kInstantaneousR{10, 2};   // minus r, mod 4
+inline constexpr BitField kInternalDof{12, 5};
+inline constexpr BitField kCompared{17, 1};         // numeric check rows only
+inline constexpr BitField kUndecided{18, 1};        // the finite analysis did not decide
+inline constexpr BitField kLeavesMode{19, 1};       // an operation mode the mechanism can leave
+inline constexpr BitField kBreaksRelations{20, 1};  // no motion keeps the declared relations
+
+static_assert(kClass.shift == 0 && kPure.shift == kClass.End() &&
+              kInstantaneousDof.shift == kPure.End() &&
+              kInstantaneousT.shift == kInstantaneousDof.End() &&
+              kInstantaneousR.shift == kInstantaneousT.End() &&
+              kInternalDof.shift == kInstantaneousR.End() &&
+              kCompared.shift == kInternalDof.End() &&
+              kUndecided.shift == kCompared.End() && kLeavesMode.shift == kUndecided.End() &&
+              kBreaksRelations.shift == kLeavesMode.End());
+static_assert(kInstantaneousDof.Mask() == kMaxDof && kInternalDof.Mask() == kMaxDof);
 }  // namespace motion_bits
 
 /// mechanisms.motion of `row` (its mobility and finite dof, t, r). Throws
@@ -67,15 +111,41 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row);
 /// follows it, at bit 2 + 3k (positions) or 2 + 6k (mask) for k legs, so a
 /// 3-leg row's value takes 3 bytes.
 namespace actuation_bits {
-inline constexpr int kUndecided = 0;   // 1 bit: nothing else set
-inline constexpr int kMaskForm = 1;    // 1 bit: the best scheme is a mask
-inline constexpr int kBest = 2;        // 3k bits (positions) or 6k bits (mask)
+inline constexpr BitField kUndecided{0, 1};  // nothing else set
+inline constexpr BitField kMaskForm{1, 1};   // the best scheme is a mask
+inline constexpr int kBest = 2;              // where the best scheme starts
+/// Bits per leg of the best scheme: the driven joint's position 0..6 in the
+/// positions form; one bit per joint in the mask form (engine::PackScheme's).
+inline constexpr int kPositionBits = 3;
+inline constexpr int kMaskBits = kMaxLegJoints;
 inline constexpr int kSchemeBits = 16;  // the count, saturating at kMaxStoredSchemes
-/// The first joint of every leg in the mask form (bits 6l, l = 0..5): a best
-/// scheme within it has its motors on the base.
-inline constexpr std::int64_t kFirstJointsMask = 0x41041041;
-/// Positions form: position 0 or 1 in every leg (no bit of binary 110).
-inline constexpr std::int64_t kBeyondFirstPositions = 0666666;
+static_assert(kMaskForm.End() == kBest && (1 << kPositionBits) > kMaxLegJoints &&
+              (std::int64_t{1} << kSchemeBits) - 1 == kMaxStoredSchemes);
+/// The best scheme of a row of `legs` legs, in the mask form or not.
+constexpr BitField Best(bool mask_form, int legs) {
+  return {kBest, (mask_form ? kMaskBits : kPositionBits) * legs};
+}
+/// The valid scheme count, after the best scheme.
+constexpr BitField Schemes(bool mask_form, int legs) {
+  return {Best(mask_form, legs).End(), kSchemeBits};
+}
+/// The first joint of every leg in the mask form (bits kMaskBits * l, l <
+/// kMaxLegs): a best scheme within it has its motors on the base.
+inline constexpr std::int64_t kFirstJointsMask = [] {
+  std::int64_t mask = 0;
+  for (int l = 0; l < kMaxLegs; ++l) mask |= std::int64_t{1} << (kMaskBits * l);
+  return mask;
+}();
+/// Positions form: position 0 or 1 in every leg (no bit but the lowest).
+inline constexpr std::int64_t kBeyondFirstPositions = [] {
+  std::int64_t mask = 0;
+  for (int l = 0; l < kMaxLegs; ++l) {
+    mask |= ((std::int64_t{1} << kPositionBits) - 2) << (kPositionBits * l);
+  }
+  return mask;
+}();
+// The values schema/catalogue.sql's view writes in base_actuated.
+static_assert(kFirstJointsMask == 0x41041041 && kBeyondFirstPositions == 0666666);
 }  // namespace actuation_bits
 
 /// mechanisms.actuation of `row`; nullopt (NULL) when not checked. Throws
@@ -88,8 +158,8 @@ void UnpackActuationCode(std::optional<std::int64_t> actuation, MechanismRow& ro
 /// mechanisms.poc_key: the indexed low bits (t, r, joints, k), whose integer
 /// order is platform motion, then simplest first.
 constexpr std::int64_t PocKey(int t, int r, int joints, int legs) {
-  return (std::int64_t{t} << code_bits::kT) | (std::int64_t{r} << code_bits::kR) |
-         (std::int64_t{joints} << code_bits::kJoints) | std::int64_t{legs};
+  return code_bits::kT.Put(t) | code_bits::kR.Put(r) | code_bits::kJoints.Put(joints) |
+         code_bits::kLegCount.Put(legs);
 }
 
 /// Packs `row` (legs only through their count) with `joints` total joints.
