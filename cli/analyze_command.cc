@@ -83,8 +83,8 @@ engine::MechanismSpec SpecFromOptions(const AnalyzeOptions& options,
   }
   std::vector<std::string> chains = options.legs;
   if (options.leg_count_given) {
-    if (options.leg_count < 1 || options.leg_count > 6) {
-      throw InvalidMechanism("analyze: --legs must be 1..6");
+    if (options.leg_count < 1 || options.leg_count > engine::kMaxLegs) {
+      throw InvalidMechanism(fmt::format("analyze: --legs must be 1..{}", engine::kMaxLegs));
     }
     if (chains.size() != 1) {
       throw InvalidMechanism("analyze: --legs N repeats one --leg; with several --leg, omit it");

@@ -82,8 +82,9 @@ std::pair<int, int> ParseLegRange(const std::string& text) {
   } else if (fields != 3 || dash != '-') {
     throw Error(fmt::format("enumerate: --legs '{}': expected N or N-M", text));
   }
-  if (low < 1 || high > 6 || low > high) {
-    throw Error(fmt::format("enumerate: --legs '{}': leg counts must be within 1..6", text));
+  if (low < 1 || high > engine::kMaxLegs || low > high) {
+    throw Error(fmt::format("enumerate: --legs '{}': leg counts must be within 1..{}", text,
+                            engine::kMaxLegs));
   }
   return {low, high};
 }
@@ -106,8 +107,9 @@ namespace {
 
 int Enumerate(const EnumerateOptions& options) {
   const auto [min_legs, max_legs] = ParseLegRange(options.legs);
-  if (options.max_joints < 1 || options.max_joints > 6) {
-    throw Error(fmt::format("enumerate: --max-joints {} must be within 1..6", options.max_joints));
+  if (options.max_joints < 1 || options.max_joints > engine::kMaxLegJoints) {
+    throw Error(fmt::format("enumerate: --max-joints {} must be within 1..{}", options.max_joints,
+                            engine::kMaxLegJoints));
   }
   if (options.verify != "mobile" && options.verify != "all" && options.verify != "none") {
     throw Error(fmt::format("enumerate: --verify '{}': expected mobile, all or none", options.verify));

@@ -19,6 +19,7 @@
 #include "cli/query_command.h"
 #include "cli/report_command.h"
 #include "engine/error.h"
+#include "engine/topology.h"
 
 namespace {
 
@@ -81,9 +82,11 @@ int main(int argc, char** argv) {
   enumerate_cmd->option_defaults()->always_capture_default();
   enumerate_cmd->add_option("--db", enumerate.db, "catalogue file (SQLite)");
   CLI::Option* enumerate_legs =
-      enumerate_cmd->add_option("--legs", enumerate.legs, "leg count: N or N-M (1..6)");
-  CLI::Option* enumerate_joints =
-      enumerate_cmd->add_option("--max-joints", enumerate.max_joints, "joints per leg, at most (1..6)");
+      enumerate_cmd->add_option("--legs", enumerate.legs,
+                                fmt::format("leg count: N or N-M (1..{})", engine::kMaxLegs));
+  CLI::Option* enumerate_joints = enumerate_cmd->add_option(
+      "--max-joints", enumerate.max_joints,
+      fmt::format("joints per leg, at most (1..{})", engine::kMaxLegJoints));
   enumerate_cmd->add_option("--target", enumerate.target,
                             "target-driven synthesis with mixed legs, e.g. 1T2R (empty: every "
                             "symmetric mechanism)");
