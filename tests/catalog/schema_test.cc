@@ -12,6 +12,7 @@
 #include "catalog/catalogue_reader.h"
 #include "catalog/catalogue_writer.h"
 #include "catalog/database.h"
+#include "catalog/sqlite_error.h"
 #include "catalog/statement.h"
 #include "engine/finite_mobility.h"
 #include "engine/mobility.h"
@@ -96,6 +97,39 @@ TEST(CatalogSchema, StatusTablesNameTheEngineValues) {
   EXPECT_EQ(IdNames(db, "mobility_classes"),
             ValueNames({MobilityClass::kRegular, MobilityClass::kShaky, MobilityClass::kSingular},
                        engine::MobilityClassName));
+}
+
+/// schema/catalogue.sql writes the joint limit of a leg as a literal (the text
+/// of a catalogue's schema stays as it was): its CHECK is engine's
+/// kMaxLegJoints.
+TEST(CatalogSchema, LegJointsCheckIsTheEngineLimit) {
+  Database db(":memory:");
+  ApplySchema(db);
+  const auto add_leg = [&](int joints) {
+    Statement insert(db,
+                     "INSERT INTO legs (joints, matrix, chain, t, r, leg_invariant) "
+                     "VALUES (?1, ?2, 'R', 0, 1, 1)");
+    insert.Bind(1, joints).Bind(2, "[" + std::to_string(joints) + "]");
+    insert.Run();
+  };
+  EXPECT_NO_THROW(add_leg(1));
+  EXPECT_NO_THROW(add_leg(kMaxLegJoints));
+  EXPECT_THROW(add_leg(0), SqliteError);
+  EXPECT_THROW(add_leg(kMaxLegJoints + 1), SqliteError);
+}
+
+/// The view mechanism_legs lists positions up to a literal bound: it covers
+/// engine's kMaxLegs.
+TEST(CatalogSchema, MechanismLegsViewCoversTheLegLimit) {
+  CatalogueWriter writer(":memory:", {});
+  const std::int64_t rrp = writer.AddLeg(testing::RrpLeg());
+  writer.AddMechanism(Mechanism(std::vector<std::int64_t>(kMaxLegs, rrp), 0, 0, 0,
+                                std::vector<int>(kMaxLegs - 1, 3)));
+  writer.CommitBatch(1);
+  Statement count(writer.database(), "SELECT count(*), max(position) FROM mechanism_legs");
+  count.Step();
+  EXPECT_EQ(count.ColumnInt(0), kMaxLegs);
+  EXPECT_EQ(count.ColumnInt(1), kMaxLegs);
 }
 
 /// The readable view and the reader give the same notation and label.
