@@ -6,10 +6,6 @@
 
 namespace pocsynth::enumerate {
 
-namespace {
-constexpr std::uint64_t kPresetPairs = kPresets.size() * kPresets.size();
-}
-
 LegSummary SummaryOf(const GeneratedLeg& leg) {
   LegSummary summary;
   summary.joints = leg.joint_count;

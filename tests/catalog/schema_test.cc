@@ -12,7 +12,11 @@
 #include "catalog/catalogue_reader.h"
 #include "catalog/catalogue_writer.h"
 #include "catalog/database.h"
+#include "catalog/sqlite_error.h"
 #include "catalog/statement.h"
+#include "engine/finite_mobility.h"
+#include "engine/mobility.h"
+#include "engine/screw_check.h"
 #include "tests/catalog/catalogue_fixtures.h"
 
 namespace pocsynth::catalog {
@@ -55,6 +59,77 @@ TEST(CatalogSchema, CreatesVersionOneAndIsIdempotent) {
   Statement arrangements(db, "SELECT group_concat(name, ',') FROM (SELECT name FROM arrangements ORDER BY id)");
   arrangements.Step();
   EXPECT_EQ(arrangements.ColumnText(0), "general,parallel,coplanar,concurrent,orthogonal");
+}
+
+/// "id=name" of every row of a table with columns id and name, by id.
+std::vector<std::string> IdNames(Database& db, const std::string& table) {
+  std::vector<std::string> rows;
+  Statement select(db, "SELECT id, name FROM " + table + " ORDER BY id");
+  while (select.Step()) {
+    rows.push_back(std::to_string(select.ColumnInt(0)) + "=" + select.ColumnText(1));
+  }
+  return rows;
+}
+
+/// "value=name" of engine enum values, named by the engine.
+template <typename Enum, typename Name>
+std::vector<std::string> ValueNames(std::initializer_list<Enum> values, Name name) {
+  std::vector<std::string> rows;
+  for (Enum value : values) {
+    rows.push_back(std::to_string(static_cast<int>(value)) + "=" + name(value));
+  }
+  return rows;
+}
+
+/// The catalogue stores the engine's status enums as they are: each value is
+/// the id of the table row of its name, and the tables hold no other row.
+TEST(CatalogSchema, StatusTablesNameTheEngineValues) {
+  Database db(":memory:");
+  ApplySchema(db);
+  EXPECT_EQ(IdNames(db, "poc_statuses"),
+            ValueNames({PocStatus::kDecided, PocStatus::kDegenerateLeg,
+                        PocStatus::kUndecidedGeometry},
+                       engine::PocStatusName));
+  EXPECT_EQ(IdNames(db, "numeric_statuses"),
+            ValueNames({NumericStatus::kOk, NumericStatus::kAmbiguousRank,
+                        NumericStatus::kNoGeometry, NumericStatus::kWalkFailed},
+                       engine::NumericStatusName));
+  EXPECT_EQ(IdNames(db, "mobility_classes"),
+            ValueNames({MobilityClass::kRegular, MobilityClass::kShaky, MobilityClass::kSingular},
+                       engine::MobilityClassName));
+}
+
+/// schema/catalogue.sql writes the joint limit of a leg as a literal (the text
+/// of a catalogue's schema stays as it was): its CHECK is engine's
+/// kMaxLegJoints.
+TEST(CatalogSchema, LegJointsCheckIsTheEngineLimit) {
+  Database db(":memory:");
+  ApplySchema(db);
+  const auto add_leg = [&](int joints) {
+    Statement insert(db,
+                     "INSERT INTO legs (joints, matrix, chain, t, r, leg_invariant) "
+                     "VALUES (?1, ?2, 'R', 0, 1, 1)");
+    insert.Bind(1, joints).Bind(2, "[" + std::to_string(joints) + "]");
+    insert.Run();
+  };
+  EXPECT_NO_THROW(add_leg(1));
+  EXPECT_NO_THROW(add_leg(kMaxLegJoints));
+  EXPECT_THROW(add_leg(0), SqliteError);
+  EXPECT_THROW(add_leg(kMaxLegJoints + 1), SqliteError);
+}
+
+/// The view mechanism_legs lists positions up to a literal bound: it covers
+/// engine's kMaxLegs.
+TEST(CatalogSchema, MechanismLegsViewCoversTheLegLimit) {
+  CatalogueWriter writer(":memory:", {});
+  const std::int64_t rrp = writer.AddLeg(testing::RrpLeg());
+  writer.AddMechanism(Mechanism(std::vector<std::int64_t>(kMaxLegs, rrp), 0, 0, 0,
+                                std::vector<int>(kMaxLegs - 1, 3)));
+  writer.CommitBatch(1);
+  Statement count(writer.database(), "SELECT count(*), max(position) FROM mechanism_legs");
+  count.Step();
+  EXPECT_EQ(count.ColumnInt(0), kMaxLegs);
+  EXPECT_EQ(count.ColumnInt(1), kMaxLegs);
 }
 
 /// The readable view and the reader give the same notation and label.
