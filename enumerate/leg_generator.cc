@@ -17,12 +17,7 @@ using engine::Closure;
 using engine::JointType;
 using engine::Relation;
 using engine::TopologyMatrix;
-using keeping_rules::Carrier;
-using keeping_rules::Chain;
-using keeping_rules::ChainOf;
 using keeping_rules::IsRevolute;
-using keeping_rules::KeptAlong;
-using keeping_rules::Member;
 using leg_validity::CloseMatrix;
 using leg_validity::Evaluate;
 using leg_validity::Evaluation;
@@ -172,15 +167,8 @@ class Generator {
     std::vector<std::pair<int, int>> round_pairs;
     for (int a = 0; a < k; ++a) {
       for (int b = a + 2; b < k; ++b) {
-        const bool parallel = closure.Parallel(a, b);
-        if (!parallel && !closure.Perpendicular(a, b)) continue;
-        const std::vector<Member> members{{a, Carrier::kDirection}, {b, Carrier::kDirection}};
-        const Chain along = ChainOf(k, members, -1);
-        if (!KeptAlong(closure, along.joints, along.member, [&](int j) {
-              return parallel && (!IsRevolute(closure, j) || closure.Parallel(j, a));
-            })) {
-          round_pairs.push_back({a, b});
-        }
+        if (!closure.Parallel(a, b) && !closure.Perpendicular(a, b)) continue;
+        if (!keeping_rules::DirectionPairKeptAlong(closure, a, b)) round_pairs.push_back({a, b});
       }
     }
     int prismatics = 0;
@@ -371,14 +359,9 @@ class Generator {
     const auto revolute = [&](int i) { return i == k ? row.revolute : IsRevolute(parent, i); };
     // Rule D along a sequence of joints, ends a and b.
     const auto rule_d = [&](int a, int b, const std::vector<int>& sequence) {
-      bool prefix = true;
-      for (int i : sequence) {
-        if (!revolute(i)) continue;
-        if (prefix && parallel_to(i, a)) continue;
-        prefix = false;
-        if (!parallel_to(i, b)) return false;
-      }
-      return true;
+      return keeping_rules::RuleDHolds(
+          sequence, revolute, [&](int i) { return parallel_to(i, a); },
+          [&](int i) { return parallel_to(i, b); });
     };
     std::vector<int> sequence;
     for (int x = 0; x + 1 < k; ++x) {

@@ -91,7 +91,9 @@
 //
 #include "enumerate/leg_keeping.h"
 
+#include <array>
 #include <set>
+#include <span>
 #include <utility>
 
 #include <fmt/format.h>
@@ -291,29 +293,31 @@ KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
 // and coaxial lines depend only on the parallels of the joints between, which
 // a closed prefix shows as they will be. False when one is lost whatever
 // joints follow (the way round the loop is judged on the joints known).
+bool DirectionPairKeptAlong(const Closure& c, int a, int b) {
+  std::array<int, engine::kMaxLegJoints> between{};
+  int n = 0;
+  for (int j = a + 1; j < b; ++j) between[n++] = j;
+  return RuleDHolds(
+      std::span<const int>(between.data(), n), [&](int j) { return IsRevolute(c, j); },
+      [&](int j) { return c.Parallel(j, a); }, [&](int j) { return c.Parallel(j, b); });
+}
+
 bool PrefixPairsKeepable(const Closure& c) {
   const int k = c.size();
   for (int a = 0; a < k; ++a) {
     for (int b = a + 2; b < k; ++b) {
-      const bool parallel = c.Parallel(a, b);
-      if (parallel || c.Perpendicular(a, b)) {
-        const std::vector<Member> members{{a, Carrier::kDirection}, {b, Carrier::kDirection}};
-        const Chain along = ChainOf(k, members, -1);
-        if (!KeptAlong(c, along.joints, along.member, [&](int j) {
-              return parallel && (!IsRevolute(c, j) || c.Parallel(j, a));
-            })) {
+      if (c.Parallel(a, b) || c.Perpendicular(a, b)) {
+        if (!DirectionPairKeptAlong(c, a, b)) {
           // Rule D on the known part of the way round: a-1..0, then k-1..b+1.
-          bool prefix = true;
-          auto step = [&](int j) {
-            if (!IsRevolute(c, j)) return true;
-            if (prefix && c.Parallel(j, a)) return true;
-            prefix = false;
-            return c.Parallel(j, b);
-          };
-          bool possible = true;
-          for (int j = a - 1; j >= 0 && possible; --j) possible = step(j);
-          for (int j = k - 1; j > b && possible; --j) possible = step(j);
-          if (!possible) return false;
+          std::array<int, engine::kMaxLegJoints> round{};
+          int n = 0;
+          for (int j = a - 1; j >= 0; --j) round[n++] = j;
+          for (int j = k - 1; j > b; --j) round[n++] = j;
+          if (!RuleDHolds(
+                  std::span<const int>(round.data(), n), [&](int j) { return IsRevolute(c, j); },
+                  [&](int j) { return c.Parallel(j, a); }, [&](int j) { return c.Parallel(j, b); })) {
+            return false;
+          }
         }
       }
       if (IsRevolute(c, a) && IsRevolute(c, b) && c.Coaxial(a, b)) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,28 @@ bool IsVacuousPlane(const ClassInfo& info);
 // may be parallel to without breaking an orientation-kept relation (see
 // leg_keeping.cc).
 KeepingResult Classify(const engine::Closure& c, std::vector<int>* round_directions);
+
+// Rule D (leg_keeping.cc) over the joints `sequence`, in link order from
+// member a's side: its revolutes are first all parallel to a, then all
+// parallel to b (P joints turn nothing). `revolute(i)`, `parallel_to_a(i)`
+// and `parallel_to_b(i)` describe joint i; the one walk that the pair rule,
+// the prefix check and the search's row pruning share.
+template <typename Revolute, typename ParallelToA, typename ParallelToB>
+bool RuleDHolds(std::span<const int> sequence, Revolute revolute, ParallelToA parallel_to_a,
+                ParallelToB parallel_to_b) {
+  bool beside_a = true;
+  for (const int i : sequence) {
+    if (!revolute(i)) continue;
+    if (beside_a && parallel_to_a(i)) continue;
+    beside_a = false;
+    if (!parallel_to_b(i)) return false;
+  }
+  return true;
+}
+
+// Rule D for the direction pair a < b (parallel or perpendicular) of `c`
+// along the leg, over the joints a+1..b-1.
+bool DirectionPairKeptAlong(const engine::Closure& c, int a, int b);
 
 // Pairwise relations whose keepability a prefix already decides (see
 // leg_keeping.cc); false when one is lost whatever joints follow.
