@@ -193,32 +193,40 @@ bool IsVacuousPlane(const ClassInfo& info) {
   return info.directions <= 1 || (lines <= 1 && info.directions <= 2);
 }
 
-// ClassifyKeeping, and the direction nodes that revolutes added after the leg
-// may be parallel to without breaking an orientation-kept relation (its
-// members' directions, and the normal of a coplanar class): the way round
-// passes through them, and only those fix the relation there.
-KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
-  const int f = c.size();
-  KeepingResult result;
-  auto note = [&result, round_directions](Keeping keeping, std::string relation,
-                                           std::vector<int> directions = {}) {
+namespace {
+
+// The verdicts of a leg's relations, the worst first: the first relation
+// lost, else the first kept only while the platform keeps its orientation.
+class Verdicts {
+ public:
+  explicit Verdicts(std::vector<int>* round_directions) : round_directions_(round_directions) {}
+  // Records one relation's verdict; true once one is lost (nothing worse).
+  bool Note(Keeping keeping, std::string relation, const std::vector<int>& directions = {}) {
     if (keeping == Keeping::kLegInvariant) return false;
-    if (keeping == Keeping::kOrientation && round_directions != nullptr) {
-      round_directions->insert(round_directions->end(), directions.begin(), directions.end());
+    if (keeping == Keeping::kOrientation && round_directions_ != nullptr) {
+      round_directions_->insert(round_directions_->end(), directions.begin(), directions.end());
     }
     if (keeping == Keeping::kLost) {
-      result.keeping = Keeping::kLost;
-      result.relation = std::move(relation);
+      result_.keeping = Keeping::kLost;
+      result_.relation = std::move(relation);
       return true;
     }
-    if (result.keeping == Keeping::kLegInvariant) {
-      result.keeping = Keeping::kOrientation;
-      result.relation = std::move(relation);
+    if (result_.keeping == Keeping::kLegInvariant) {
+      result_.keeping = Keeping::kOrientation;
+      result_.relation = std::move(relation);
     }
     return false;
-  };
+  }
+  const KeepingResult& result() const { return result_; }
 
-  // Pairs: directions (Rule D) and coaxial lines.
+ private:
+  std::vector<int>* round_directions_;
+  KeepingResult result_;
+};
+
+// Pairs: directions (Rule D) and coaxial lines. True once one is lost.
+bool NotePairs(const Closure& c, Verdicts& verdicts) {
+  const int f = c.size();
   for (int a = 0; a < f; ++a) {
     for (int b = a + 2; b < f; ++b) {
       const bool parallel = c.Parallel(a, b);
@@ -227,8 +235,9 @@ KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
         const Keeping keeping = KeepingOfRelation(c, members, /*directions_only=*/true, [&](int k) {
           return parallel && (!IsRevolute(c, k) || c.Parallel(k, a));
         });
-        if (note(keeping, fmt::format("{}{}{}", a + 1, parallel ? "||" : "_|_", b + 1), {a, b})) {
-          return result;
+        if (verdicts.Note(keeping, fmt::format("{}{}{}", a + 1, parallel ? "||" : "_|_", b + 1),
+                          {a, b})) {
+          return true;
         }
       }
       if (IsRevolute(c, a) && IsRevolute(c, b) && c.Coaxial(a, b)) {
@@ -236,12 +245,15 @@ KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
         const Keeping keeping = KeepingOfRelation(
             c, members, /*directions_only=*/false,
             [&](int k) { return FixesMember(c, k, members[0]); });
-        if (note(keeping, fmt::format("{}/{}", a + 1, b + 1))) return result;
+        if (verdicts.Note(keeping, fmt::format("{}/{}", a + 1, b + 1))) return true;
       }
     }
   }
+  return false;
+}
 
-  // Common-point classes.
+// Common-point classes. True once one is lost.
+bool NotePointClasses(const Closure& c, Verdicts& verdicts) {
   for (ClassInfo& info : Classes(c, /*point=*/true)) {
     if (info.line_representatives.size() < 2) continue;
     for (Member& m : info.members) m.carrier = Carrier::kLine;
@@ -257,12 +269,17 @@ KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
         return InPlaneOf(c, k, a, b);
       });
     }
-    if (note(keeping, fmt::format("common point of {}", JointList(info.members)))) return result;
+    if (verdicts.Note(keeping, fmt::format("common point of {}", JointList(info.members)))) {
+      return true;
+    }
   }
+  return false;
+}
 
-  // Coplanar classes.
+// Coplanar classes. True once one is lost.
+bool NotePlaneClasses(const Closure& c, Verdicts& verdicts) {
   const auto planes = Classes(c, /*point=*/false);
-  for (int id = 0; id < f; ++id) {
+  for (int id = 0; id < c.size(); ++id) {
     ClassInfo info = planes[id];
     if (info.members.empty() || IsVacuousPlane(info)) continue;
     const int normal = c.PlaneNormalNode(id);
@@ -282,11 +299,23 @@ KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
     }
     std::vector<int> directions{normal};
     for (const Member& m : info.members) directions.push_back(m.joint);
-    if (note(keeping, fmt::format("plane of {}", JointList(info.members)), directions)) {
-      return result;
+    if (verdicts.Note(keeping, fmt::format("plane of {}", JointList(info.members)), directions)) {
+      return true;
     }
   }
-  return result;
+  return false;
+}
+
+}  // namespace
+
+// ClassifyKeeping, and the direction nodes that revolutes added after the leg
+// may be parallel to without breaking an orientation-kept relation (its
+// members' directions, and the normal of a coplanar class): the way round
+// passes through them, and only those fix the relation there.
+KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
+  Verdicts verdicts(round_directions);
+  if (!NotePairs(c, verdicts) && !NotePointClasses(c, verdicts)) NotePlaneClasses(c, verdicts);
+  return verdicts.result();
 }
 
 // Pairwise relations whose keepability a prefix already decides: directions
