@@ -18,7 +18,6 @@ using engine::JointType;
 using engine::Relation;
 using engine::TopologyMatrix;
 using keeping_rules::IsRevolute;
-using leg_validity::CloseMatrix;
 using leg_validity::Evaluate;
 using leg_validity::Evaluation;
 

@@ -50,52 +50,6 @@ struct Member {
   Carrier carrier = Carrier::kDirection;
 };
 
-inline bool FixesMember(const engine::Closure& c, int k, const Member& m) {
-  if (m.carrier == Carrier::kDirection) return !IsRevolute(c, k) || c.Parallel(k, m.joint);
-  if (IsRevolute(c, k)) return IsRevolute(c, m.joint) && c.Coaxial(k, m.joint);
-  return c.Parallel(k, m.joint);
-}
-
-// The A* O* B* test along `chain` (joint indices from the first member to the
-// last, both included, in the order the links follow each other); `member`
-// says which positions are members and what they carry. Greedy is exact:
-// staying in an earlier phase never loses an option.
-template <typename FixesObject>
-bool KeptAlong(const engine::Closure& c, const std::vector<int>& chain,
-               const std::vector<const Member*>& member, FixesObject fixes_object) {
-  const int length = static_cast<int>(chain.size());
-  int phase = 0;  // 0: fixing the members before, 1: the object, 2: the members after
-  for (int p = 1; p + 1 < length; ++p) {
-    const int k = chain[p];
-    if (phase == 0) {
-      bool fixes_all = true;
-      for (int q = 0; q < p && fixes_all; ++q) {
-        if (member[q] != nullptr) fixes_all = FixesMember(c, k, *member[q]);
-      }
-      if (fixes_all) continue;
-      phase = 1;
-    }
-    if (phase == 1) {
-      if (fixes_object(k)) continue;
-      phase = 2;
-    }
-    for (int q = p + 1; q < length; ++q) {
-      if (member[q] != nullptr && !FixesMember(c, k, *member[q])) return false;
-    }
-  }
-  return true;
-}
-
-// The chain from the first to the last member along the leg (cut = -1), or
-// round the loop closed through the platform, cut at the arc after member
-// `cut` (the arc from member cut to member cut+1, cyclically).
-struct Chain {
-  std::vector<int> joints;
-  std::vector<const Member*> member;
-};
-
-Chain ChainOf(int f, const std::vector<Member>& members, int cut);
-
 // Member joints as text: "1, 3, 4".
 std::string JointList(const std::vector<Member>& members);
 
