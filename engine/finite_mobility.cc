@@ -328,7 +328,13 @@ void AsInstantaneous(const FirstOrder& first, FiniteMobility& out) {
 // near q0 or a thinner part of it, no motion of their own; a relation lost
 // at the sample (by O(radius) or O(radius^2), far above the check's 1e-7)
 // is lost by the mechanism's motion.
-void CheckRegularMotion(const LoopKinematics& kinematics,
+//
+// With `kernel`, the point also tests the regularity that the second order
+// only suggested: a step along the tangent of a regular motion lands on it
+// at about the step's length (see kRegularStepFraction). False where the
+// step did not project or came back towards q0: then there is no regular
+// motion through q0 and `out` is left to the local dimension test.
+bool CheckRegularMotion(const LoopKinematics& kinematics,
                         const BasisMatrix& platform,
                         const JointMatrix* kernel,
                         const FiniteOptions& options,
@@ -336,7 +342,7 @@ void CheckRegularMotion(const LoopKinematics& kinematics,
   const bool subalgebra = IsSubalgebra(platform);
   const bool relations = !RelationResiduals(kinematics.mechanism()).empty();
   out.pure = false;
-  if (!subalgebra && !relations) return;
+  if (kernel == nullptr && !subalgebra && !relations) return true;
   Random random(options.seed);
   JointVector q(kinematics.total());
   if (kernel != nullptr) {
@@ -348,15 +354,17 @@ void CheckRegularMotion(const LoopKinematics& kinematics,
   }
   q *= options.radius / q.norm();
   LoopState state;
-  if (!kinematics.Project(q, state)) return;
+  if (!kinematics.Project(q, state)) return kernel == nullptr;
+  if (kernel != nullptr && q.norm() < kRegularStepFraction * options.radius) return false;
   out.pure = subalgebra && SameSpace(platform, PlatformTwistsAt(state.twists));
-  if (!relations) return;
+  if (!relations) return true;
   const std::string broken = FindViolatedRelation(
       kinematics.mechanism().closure(), kinematics.MovedAxes(state), kWalkRelationTolerance);
   if (!broken.empty()) {
     out.keeps_relations = false;
     out.detail = fmt::format("{} at a nearby configuration", broken);
   }
+  return true;
 }
 
 }  // namespace
@@ -480,8 +488,12 @@ FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first
     }
     if (regular) {
       AsInstantaneous(first, out);
-      CheckRegularMotion(kinematics, first.platform, &first.kernel, options, out);
-      return out;
+      // A full-row-rank closure is regular (implicit function theorem); a
+      // vanishing second order only suggests it, and the tangent step tests
+      // it (a higher order may still block every direction).
+      const bool moved =
+          CheckRegularMotion(kinematics, first.platform, &first.kernel, options, out);
+      if (moved || out.method != FiniteMethod::kSecondOrder) return out;
     }
   }
   LocalDimensionTest test(kinematics, first, options);

@@ -46,6 +46,12 @@ inline constexpr double kRadiusRatio = 4.0;
 /// unit kernel direction d falls below 1e-2 in about one draw in a hundred;
 /// Newton converging to an isolated q0 stops at ~1e-6 / 0.02 = 5e-5.
 inline constexpr double kReturnedFraction = 1e-2;
+/// A step of the test radius along the tangent of a regular motion lands on
+/// the motion at radius x (1 - O(radius x curvature)), 0.98 of it at unit
+/// curvature; one that lands closer to q0 than this fraction of it did not
+/// follow a motion (a rigid q0 whose second order vanishes draws Newton back
+/// to within ~0.03 of the radius).
+inline constexpr double kRegularStepFraction = 0.5;
 /// Singular value (of displacements over the radius) above which a direction
 /// is a tangent one at the smaller radius: tangent directions give O(1)
 /// values (0.2 or more with the sample count used), normal ones

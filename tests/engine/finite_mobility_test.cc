@@ -7,10 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "engine/engine_agreement.h"
+#include "engine/geometric_realisation.h"
 #include "engine/mechanism.h"
 #include "engine/mechanism_json.h"
 #include "engine/mobility.h"
@@ -219,6 +222,32 @@ TEST(FiniteMobility, OverconstrainedRegularMotionsPassTheSecondOrderTest) {
   const PocResult poc = AnalyzePoc(m);
   EXPECT_GT(poc.overconstraints, 0);
   EXPECT_EQ(poc.mobility.method, FiniteMethod::kSecondOrder);
+}
+
+TEST(FiniteMobility, AVanishingSecondOrderWithoutAMotionIsNotCalledRegular) {
+  // A catalogue mechanism of platform-orientation legs (issue 12): its
+  // closure kernel has one direction, every second-order form vanishes, yet
+  // no motion leaves q0. The independent computation is the continuation of
+  // SampleFiniteMotion (steps of 1e-3 along the kernel, continued), which
+  // does not get away from q0 on these realisations; before the tangent
+  // step test the shortcut called each of them regular with DOF 1.
+  const Mechanism m(SpecFromTexts(Copies("C-U; 1*3; 1_|_4", 3), "concurrent", "coplanar"));
+  for (const std::uint64_t seed : {2u, 3u, 4u}) {
+    const Realisation geometry = RealiseGeometry(m, seed);
+    const MotionPath path = SampleFiniteMotion(m, geometry, 20, 1e-3, 9);
+    double farthest = 0.0;
+    for (const auto& joints : path.joints) {
+      double norm = 0.0;
+      for (const double q : joints) norm += q * q;
+      farthest = std::max(farthest, std::sqrt(norm));
+    }
+    EXPECT_LT(farthest, 5e-3) << "seed " << seed << ": the continuation moved";
+    const FiniteMobility finite = AnalyseFiniteMobility(m, geometry, FiniteOptions{});
+    EXPECT_NE(finite.method, FiniteMethod::kSecondOrder) << "seed " << seed;
+    EXPECT_FALSE(finite.decided && finite.dof > 0 &&
+                 finite.mobility_class == MobilityClass::kRegular)
+        << "seed " << seed << ": " << finite.detail;
+  }
 }
 
 TEST(FiniteMobility, WithoutOverconstraintsTheClosureHasFullRowRank) {
