@@ -5,6 +5,7 @@
 
 #include "engine/check.h"
 #include "engine/error.h"
+#include "engine/leg_closure.h"
 
 namespace pocsynth::engine {
 
@@ -66,10 +67,20 @@ Closure LegClauseClosure(const LegSpec& leg) {
   return closure;
 }
 
+// Each leg enters as its closed matrix read back (LegFromMatrix), as the
+// enumerator's and the catalogue's legs do: the closure is not independent
+// of the order of its derivations (a line that joins a second coplanar
+// class merges the two, one derived after the presets does not), so a chain
+// whose own closure puts an axis in a coplanar class gives the mechanism of
+// that closed leg, and a catalogue row's notation analyses to the row's
+// mechanism. Errors of the leg itself come from CloseLeg, with the clauses'
+// own positions.
 Mechanism::Mechanism(MechanismSpec spec)
     : spec_(std::move(spec)), closure_(MakeClosure(spec_, &offsets_)) {
   for (int l = 0; l < leg_count(); ++l) {
-    for (const auto& clause : spec_.legs[l].clauses) {
+    const LegSpec closed =
+        LegFromMatrix(ClosedMatrix(CloseLeg(spec_.legs[l])), spec_.legs[l].label);
+    for (const auto& clause : closed.clauses) {
       closure_.Add(Global(l, clause.a), Global(l, clause.b), clause.relation, clause.where);
     }
   }

@@ -2,14 +2,18 @@
 // one AnalyzePoc finds for the leg alone (the independent computation the
 // leg table used to repeat per leg), and a designer's leg is refused with
 // its label.
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "engine/chain_notation.h"
 #include "engine/error.h"
+#include "engine/leg_closure.h"
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
 #include "enumerate/job_legs.h"
+#include "enumerate/work_item.h"
 
 namespace pocsynth::enumerate {
 namespace {
@@ -37,6 +41,54 @@ TEST(JobLegs, CheckedPocIsTheLegsOwnAnalyzePoc) {
   EXPECT_GT(spatial, 0);  // some legs (U-P-S) are unconstrained
   // A generated leg given again adds nothing.
   EXPECT_EQ(BuildJobLegs(3, {"R||R||R"}).generated.size(), BuildJobLegs(3).generated.size());
+}
+
+// A catalogue row's notation analyses to the row's mechanism: the legs of
+// the catalogue are their matrices (engine::LegFromMatrix), a designer's are
+// chains; for every leg of up to 4 joints, as 3 copies with every base x
+// platform preset, both give one closure (or both are refused). Before the
+// mechanism read each leg as its closed matrix, 25 of these 41 200 differed
+// (R_|_P#P||R; 1#3; 1*4 with a coplanar platform: R4 lies in the leg's
+// coplanar class, which the matrix states and the chain derives only when
+// no preset has put R4 in another class first).
+TEST(JobLegs, AChainAndItsMatrixGiveOneMechanism) {
+  const JobLegs job = BuildJobLegs(4);
+  int compared = 0;
+  for (const GeneratedLeg& leg : job.generated) {
+    for (const engine::ArrangementPreset base : kPresets) {
+      for (const engine::ArrangementPreset platform : kPresets) {
+        engine::MechanismSpec from_matrix, from_chain;
+        for (int l = 0; l < 3; ++l) {
+          from_matrix.legs.push_back(engine::LegFromMatrix(leg.matrix, "leg"));
+          from_chain.legs.push_back(engine::ParseChain(leg.chain, "leg"));
+        }
+        from_matrix.base.preset = from_chain.base.preset = base;
+        from_matrix.platform.preset = from_chain.platform.preset = platform;
+        std::optional<engine::Mechanism> a, b;
+        try {
+          a.emplace(from_matrix);
+        } catch (const InvalidMechanism&) {
+        }
+        try {
+          b.emplace(from_chain);
+        } catch (const InvalidMechanism&) {
+        }
+        ASSERT_EQ(a.has_value(), b.has_value()) << leg.chain;
+        if (!a) continue;
+        ++compared;
+        const int n = a->total_joints();
+        for (int i = 0; i < n; ++i) {
+          for (int j = i + 1; j < n; ++j) {
+            ASSERT_EQ(a->closure().DisplayCode(i, j), b->closure().DisplayCode(i, j))
+                << leg.chain << ", base " << engine::PresetName(base) << ", platform "
+                << engine::PresetName(platform) << ": " << a->closure().name(i) << " - "
+                << a->closure().name(j);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 30000);
 }
 
 TEST(JobLegs, ADesignersInvalidLegIsRefusedWithItsLabel) {
