@@ -14,17 +14,14 @@
 #include <set>
 #include <utility>
 
-#include <Eigen/Core>
 #include <fmt/format.h>
 
-#include "engine/direction_realisation.h"
 #include "engine/error.h"
 #include "engine/geometric_realisation.h"
 #include "engine/leg_closure.h"
 #include "engine/leg_poc.h"
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
-#include "engine/subspace.h"
 #include "engine/union_find.h"
 #include "enumerate/leg_keeping.h"
 
@@ -79,76 +76,12 @@ const char* LegStatusName(LegStatus status) {
     case LegStatus::kNotKeepable: return "not-keepable";
     case LegStatus::kAmbiguous: return "ambiguous";
     case LegStatus::kDegenerate: return "degenerate";
-    case LegStatus::kLocked: return "locked";
     case LegStatus::kNotCanonical: return "not-canonical";
   }
   return "?";
 }
 
 namespace {
-
-// ---------------------------------------------------------------------------
-// Lock of the held-orientation motion (see the file comment).
-// ---------------------------------------------------------------------------
-
-// The revolute joints that cannot move while the platform keeps its
-// orientation, in order. `direction[node]`: a generic realisation of the
-// closure's direction nodes, where a rank is the rank of every geometry.
-std::vector<int> LockedJoints(const Closure& c, const std::vector<Eigen::Vector3d>& direction) {
-  std::vector<int> revolutes;
-  for (int k = 0; k < c.size(); ++k) {
-    if (IsRevolute(c, k)) revolutes.push_back(k);
-  }
-  std::vector<int> locked;
-  const int m = static_cast<int>(revolutes.size());
-  if (m == 0) return locked;
-  auto same = [&](int i, int j) { return c.Parallel(revolutes[i], revolutes[j]); };
-  std::vector<Eigen::Vector3d> all;
-  for (int k : revolutes) all.push_back(direction[k]);
-  const int rank = engine::Subspace3::Span(all).dim();
-  for (int i = 0; i < m; ++i) {
-    const bool in_run = m > 1 && (same(i, (i + 1) % m) || same(i, (i + m - 1) % m));
-    if (in_run) continue;
-    std::vector<Eigen::Vector3d> others;
-    for (int j = 0; j < m; ++j) {
-      if (j != i) others.push_back(direction[revolutes[j]]);
-    }
-    if (rank < 3 || engine::Subspace3::Span(others).dim() < 3) locked.push_back(revolutes[i]);
-  }
-  return locked;
-}
-
-// Whether joints added after a leg with locked joints can free them. Every
-// orientation-kept relation needs the revolutes the way round (where added
-// joints stand) parallel to one of `round_directions` (direction nodes), so
-// added revolutes bring no other direction; a locked joint that is not the
-// first or the last revolute keeps its neighbours round the loop and stays a
-// lone one, and it stays locked unless those directions raise the ranks of
-// the lock test.
-bool LockMayBeFreed(const Closure& c, const std::vector<Eigen::Vector3d>& direction,
-                    const std::vector<int>& locked, const std::vector<int>& round_directions) {
-  int first = -1, last = -1;
-  for (int k = 0; k < c.size(); ++k) {
-    if (!IsRevolute(c, k)) continue;
-    if (first < 0) first = k;
-    last = k;
-  }
-  std::vector<Eigen::Vector3d> added;
-  for (int node : round_directions) added.push_back(direction[node]);
-  for (int k : locked) {
-    if (k == first || k == last) continue;
-    std::vector<Eigen::Vector3d> all = added, others = added;
-    for (int j = 0; j < c.size(); ++j) {
-      if (!IsRevolute(c, j)) continue;
-      all.push_back(direction[j]);
-      if (j != k) others.push_back(direction[j]);
-    }
-    if (engine::Subspace3::Span(all).dim() < 3 || engine::Subspace3::Span(others).dim() < 3) {
-      return false;
-    }
-  }
-  return true;
-}
 
 // ---------------------------------------------------------------------------
 // Degeneracy that needs no realisation: more twists than the dimension of a
@@ -423,41 +356,22 @@ Failure CombinatorialChecks(const TopologyMatrix& matrix, std::optional<Closure>
 // fails them: class relations (common point, coplanar) are decided on the
 // whole leg only, as a later joint can make a joint between two members a
 // fixer through a relation this block does not show (R_|_R*R||P; 1#3;
-// 2_|_4: R2 _|_ R3 follows from P4), and a later joint can free a lock. The
-// first such failure goes to `deferred`; the return value is a failure that
-// ends the search here (the directions do not realise).
+// 2_|_4: R2 _|_ R3 follows from P4). The first such failure goes to
+// `failure`.
 struct Deferred {
   KeepingResult keeping;
   Failure failure;
-  bool lock_may_be_freed = true;
 };
 
-Failure DeferredChecks(const Closure& closure, Deferred& deferred) {
+Deferred DeferredChecks(const Closure& closure) {
+  Deferred deferred;
   auto reject = [&deferred](LegStatus status, std::string text) {
     if (!deferred.failure) deferred.failure = *Fail(status, std::move(text));
   };
-  std::vector<int> round_directions;
-  deferred.keeping = keeping_rules::Classify(closure, &round_directions);
+  deferred.keeping = ClassifyKeeping(closure);
   const KeepingResult& keeping = deferred.keeping;
   if (keeping.keeping == Keeping::kLost) {
     reject(LegStatus::kNotKeepable, fmt::format("{} is lost when the leg moves", keeping.relation));
-  }
-  // The lock needs directions only.
-  if (keeping.keeping == Keeping::kOrientation) {
-    try {
-      const std::vector<Eigen::Vector3d> direction =
-          engine::RealiseDirections(closure, engine::kDefaultPocSeed).node;
-      const std::vector<int> locked = LockedJoints(closure, direction);
-      if (!locked.empty()) {
-        deferred.lock_may_be_freed = LockMayBeFreed(closure, direction, locked, round_directions);
-        reject(LegStatus::kLocked,
-               fmt::format("{} holds only while the platform keeps its orientation, and then "
-                           "joint {} cannot move",
-                           keeping.relation, locked.front() + 1));
-      }
-    } catch (const InvalidMechanism& e) {
-      return Fail(LegStatus::kInconsistent, e.what());
-    }
   }
   for (const ClassInfo& info : Classes(closure, /*point=*/false)) {
     if (!info.members.empty() && IsVacuousPlane(info)) {
@@ -465,7 +379,7 @@ Failure DeferredChecks(const Closure& closure, Deferred& deferred) {
                                                    JointList(info.members)));
     }
   }
-  return std::nullopt;
+  return deferred;
 }
 
 // Rank: the leg's POC space at a generic realisation, exactly as AnalyzePoc
@@ -511,8 +425,8 @@ Failure CanonicalChecks(const Closure& closure, const TopologyMatrix& matrix) {
 
 // Runs the checks; the first that fails is reported. `extendable` is set
 // when the checks that the first k joints of every valid leg pass have
-// passed (closed, consistent, pairwise relations keepable, non-degenerate,
-// no lock that later joints cannot free). With `need_extendable` false (the
+// passed (closed, consistent, pairwise relations keepable, non-degenerate).
+// With `need_extendable` false (the
 // last joint count of a run, and CheckLeg) the costlier geometric checks are
 // skipped once the matrix is known to fail anyway. The stages run in order, the
 // costly geometric ones last.
@@ -523,13 +437,9 @@ Evaluation Evaluate(const TopologyMatrix& matrix, bool need_extendable) {
     out.check = *failure;
     return out;
   }
-  Deferred deferred;
-  if (Failure failure = DeferredChecks(*closure, deferred)) {
-    out.check = *failure;
-    return out;
-  }
+  const Deferred deferred = DeferredChecks(*closure);
   const int f = static_cast<int>(matrix.size());
-  const bool may_extend = need_extendable && f < kMaxLegJoints && deferred.lock_may_be_freed;
+  const bool may_extend = need_extendable && f < kMaxLegJoints;
   if (deferred.failure && !may_extend) {
     out.check = *deferred.failure;
     return out;

@@ -1,5 +1,5 @@
 // The validity predicate of generated legs: closed, consistent, keepable
-// (leg_keeping.h), non-degenerate, unlocked and canonical, in stages the
+// (leg_keeping.h), non-degenerate and canonical, in stages the
 // search (leg_generator.cc) can stop between.
 #pragma once
 
@@ -24,8 +24,6 @@ enum class LegStatus : std::uint8_t {
   kAmbiguous,     ///< no generic realisation: the closure misses a relation
                   ///< that all its geometries share
   kDegenerate,    ///< leg rank below the joint count
-  kLocked,        ///< a relation is kept only while the platform keeps its
-                  ///< orientation, and in that motion some joint cannot move
   kNotCanonical,  ///< the same geometry has another matrix, which is the one
                   ///< emitted: a class the other relations imply (a vacuous
                   ///< coplanar class is one), or a lone intersection written

@@ -48,8 +48,6 @@ bool LegOrder(const TopologyMatrix& a, const TopologyMatrix& b) {
 //  - codes that make a leg degenerate are never tried (two coaxial R, two
 //    parallel P, a fourth P), and the whole row must keep every direction
 //    pair, along the leg or the way round, before it is closed;
-//  - a matrix locked in the held-orientation motion is not extended when no
-//    later joint can free the lock (LockMayBeFreed);
 //  - on the last joint count the geometric realisation is skipped for rows
 //    that fail for a combinatorial reason.
 // Class relations (common point, coplanar) and the canonical form are

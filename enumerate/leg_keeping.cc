@@ -68,15 +68,15 @@
 // P#R||R-P; 1#4 keeps P4 in the plane of P1 and R2 this way (R2 and R3
 // counter-rotate). Positional relations get no such help: the platform
 // still translates.
-// In that motion sum(qdot_k u_k) = 0 over the revolute joints. A run of
-// cyclically consecutive parallel revolutes (R5, R1 in Tsai's leg) can
-// counter-rotate freely; a revolute with no parallel cyclic neighbour moves
-// only if the loop of runs is a mobile spherical chain at the pose (the runs'
-// directions span 3D, and without it still span 3D, so that its rate is in
-// the kernel of a submersion); otherwise it is locked and the relation is
-// kept only by the lock, which no mechanism designer would call a leg:
-// R-R-R; 1||3 is rejected (R2 is locked once the platform keeps its
-// orientation).
+// Such a relation is kept (the leg is marked leg_invariant = 0) even where
+// that motion locks a joint. P-R||R_|_R_|_R; 2||5 keeps 2||5 the way round
+// (only P1 there), and with the platform's orientation held R4 cannot turn
+// (sum(qdot_k u_k) = 0 over the revolutes, and R4 is the only one off the
+// common direction): in a translational mechanism R4 is an idle joint, and
+// the leg is still one of its legs (a peer catalogue of 3-leg translational
+// mechanisms has such legs). Whether a mechanism keeps its platform's
+// orientation is its own finite-motion analysis's question
+// (keeps_relations), not the leg's.
 //
 // Each relation is judged on its own. A class that the other relations imply
 // (though the closure does not derive it) is kept with them whatever its own
@@ -86,7 +86,7 @@
 // Every rule above is checked against finite random motions of realised legs
 // in tests/enumerate/leg_generator_test.cc: for every closed matrix of up to
 // four joints the rules and the motion agree both ways (kept / lost, and with
-// the orientation held: kept, and which joints are locked), and on a seeded
+// the orientation held: kept), and on a seeded
 // sample of 5- and 6-joint matrices.
 //
 #include "enumerate/leg_keeping.h"
@@ -243,13 +243,9 @@ namespace {
 // lost, else the first kept only while the platform keeps its orientation.
 class Verdicts {
  public:
-  explicit Verdicts(std::vector<int>* round_directions) : round_directions_(round_directions) {}
   // Records one relation's verdict; true once one is lost (nothing worse).
-  bool Note(Keeping keeping, std::string relation, const std::vector<int>& directions = {}) {
+  bool Note(Keeping keeping, std::string relation) {
     if (keeping == Keeping::kLegInvariant) return false;
-    if (keeping == Keeping::kOrientation && round_directions_ != nullptr) {
-      round_directions_->insert(round_directions_->end(), directions.begin(), directions.end());
-    }
     if (keeping == Keeping::kLost) {
       result_.keeping = Keeping::kLost;
       result_.relation = std::move(relation);
@@ -264,7 +260,6 @@ class Verdicts {
   const KeepingResult& result() const { return result_; }
 
  private:
-  std::vector<int>* round_directions_;
   KeepingResult result_;
 };
 
@@ -279,8 +274,7 @@ bool NotePairs(const Closure& c, Verdicts& verdicts) {
         const Keeping keeping = KeepingOfRelation(c, members, /*directions_only=*/true, [&](int k) {
           return parallel && (!IsRevolute(c, k) || c.Parallel(k, a));
         });
-        if (verdicts.Note(keeping, fmt::format("{}{}{}", a + 1, parallel ? "||" : "_|_", b + 1),
-                          {a, b})) {
+        if (verdicts.Note(keeping, fmt::format("{}{}{}", a + 1, parallel ? "||" : "_|_", b + 1))) {
           return true;
         }
       }
@@ -341,9 +335,7 @@ bool NotePlaneClasses(const Closure& c, Verdicts& verdicts) {
         return !IsRevolute(c, k) || c.Parallel(k, normal);
       });
     }
-    std::vector<int> directions{normal};
-    for (const Member& m : info.members) directions.push_back(m.joint);
-    if (verdicts.Note(keeping, fmt::format("plane of {}", JointList(info.members)), directions)) {
+    if (verdicts.Note(keeping, fmt::format("plane of {}", JointList(info.members)))) {
       return true;
     }
   }
@@ -352,15 +344,6 @@ bool NotePlaneClasses(const Closure& c, Verdicts& verdicts) {
 
 }  // namespace
 
-// ClassifyKeeping, and the direction nodes that revolutes added after the leg
-// may be parallel to without breaking an orientation-kept relation (its
-// members' directions, and the normal of a coplanar class): the way round
-// passes through them, and only those fix the relation there.
-KeepingResult Classify(const Closure& c, std::vector<int>* round_directions) {
-  Verdicts verdicts(round_directions);
-  if (!NotePairs(c, verdicts) && !NotePointClasses(c, verdicts)) NotePlaneClasses(c, verdicts);
-  return verdicts.result();
-}
 
 // Pairwise relations whose keepability a prefix already decides: directions
 // and coaxial lines depend only on the parallels of the joints between, which
@@ -405,6 +388,15 @@ bool PrefixPairsKeepable(const Closure& c) {
 
 }  // namespace keeping_rules
 
-KeepingResult ClassifyKeeping(const Closure& c) { return keeping_rules::Classify(c, nullptr); }
+using keeping_rules::NotePairs;
+using keeping_rules::NotePlaneClasses;
+using keeping_rules::NotePointClasses;
+using keeping_rules::Verdicts;
+
+KeepingResult ClassifyKeeping(const Closure& c) {
+  Verdicts verdicts;
+  if (!NotePairs(c, verdicts) && !NotePointClasses(c, verdicts)) NotePlaneClasses(c, verdicts);
+  return verdicts.result();
+}
 
 }  // namespace pocsynth::enumerate

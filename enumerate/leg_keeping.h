@@ -32,8 +32,7 @@ struct KeepingResult {
 
 /// The invariance rules of leg_keeping.cc applied to every relation of a
 /// closed leg (joints 0..f-1 of `leg`, a one-leg closure). Pure
-/// combinatorics on the closure; does not check the lock condition of
-/// orientation-kept relations (CheckLeg does, on realised directions).
+/// combinatorics on the closure.
 KeepingResult ClassifyKeeping(const engine::Closure& leg);
 
 namespace keeping_rules {
@@ -65,11 +64,6 @@ std::vector<ClassInfo> Classes(const engine::Closure& c, bool point);
 
 // A coplanar class that every geometry satisfies (not a relation).
 bool IsVacuousPlane(const ClassInfo& info);
-
-// ClassifyKeeping, and the direction nodes that revolutes added after the leg
-// may be parallel to without breaking an orientation-kept relation (see
-// leg_keeping.cc).
-KeepingResult Classify(const engine::Closure& c, std::vector<int>* round_directions);
 
 // Rule D (leg_keeping.cc) over the joints `sequence`, in link order from
 // member a's side: its revolutes are first all parallel to a, then all

@@ -34,10 +34,12 @@ using testing::CommandResult;
 using testing::RunPocsynth;
 using testing::ShellQuote;
 
-/// A run of a few seconds here (247 200 candidates, 1 to 6 legs): long enough
+/// A run of a few seconds here (241 800 candidates: 1 to 3 legs of up to 4
+/// joints, 9 s on 2 threads; 1 to 6 legs became twice that with the
+/// platform-orientation legs of issue 12): long enough
 /// to be interrupted at several points and to commit more than once before
 /// it ends (every 50 000 rows or every second), short enough for CI.
-const std::vector<std::string> kRunArgs = {"--legs", "1-6", "--max-joints", "4", "--verify",
+const std::vector<std::string> kRunArgs = {"--legs", "1-3", "--max-joints", "4", "--verify",
                                            "none", "--threads", "2"};
 
 std::string Joined(const std::vector<std::string>& args) {

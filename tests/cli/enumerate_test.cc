@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -246,6 +247,31 @@ TEST_F(EnumerateTest, TargetDrivenSynthesisFindsTheTricept) {
   EXPECT_TRUE(found);
 }
 
+/// Issue 12's platform-orientation legs and the base preset of their 3T
+/// mechanisms (the peer catalogue's).
+const std::pair<const char*, const char*> kOrientationLegs[] = {
+    {"P-R||R_|_R_|_R; 2||5", "parallel"}, {"P_|_R_|_R||R||R; 1||3", "coplanar"}};
+
+TEST_F(EnumerateTest, PlatformOrientationLegsGiveTranslationalMechanisms) {
+  // Issue 12's two 5-joint legs, whose non-neighbour relation holds while
+  // the platform keeps its orientation (leg_invariant = 0): as designer legs
+  // beside the generated ones of up to 2 joints (the whole 5-joint job is
+  // FiveJointFamilies), they give 3-leg 3T mechanisms, the first with a
+  // parallel base, the second with a coplanar one (with a parallel base it
+  // is 3T1R), verified by the screw check. The default query hides them: one
+  // joint per leg never moves (degenerate geometry), so --all.
+  const std::string db = Db("orientation.db");
+  const auto run = RunPocsynth("enumerate --db " + ShellQuote(db) +
+                               " --legs 3 --max-joints 2 --with-leg 'P-R||R_|_R_|_R; 2||5'"
+                               " --with-leg 'P_|_R_|_R||R||R; 1||3'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto rows = Query(db, "--poc 3T --legs 3 --all");
+  for (const auto& [chain, base] : kOrientationLegs) {
+    EXPECT_TRUE(Contains(rows, chain, base, "general")) << chain << ", base " << base;
+  }
+  for (const auto& row : rows) EXPECT_EQ(row["numeric"]["agrees"], true) << row["notation"];
+}
+
 TEST_F(EnumerateTest, FiveJointFamilies) {
   if (std::getenv("POCSYNTH_LONG_TESTS") == nullptr) {
     GTEST_SKIP() << "the 3-leg, 5-joint catalogue takes minutes: set POCSYNTH_LONG_TESTS=1";
@@ -256,6 +282,11 @@ TEST_F(EnumerateTest, FiveJointFamilies) {
   EXPECT_TRUE(Contains(Query(db, "--poc 3T --legs 3"), "R_|_R-P-R_|_R; 1||5; 2||4", "coplanar",
                        "coplanar"));  // Tsai's 3-UPU
   EXPECT_TRUE(Contains(Query(db, "--poc 1T2R --legs 3"), "R_|_P-S", "coplanar", "general"));  // 3-RPS
+  // Platform-orientation legs (issue 12), generated now.
+  const auto translational = Query(db, "--poc 3T --legs 3 --all");
+  for (const auto& [chain, base] : kOrientationLegs) {
+    EXPECT_TRUE(Contains(translational, chain, base, "general")) << chain << ", base " << base;
+  }
 }
 
 }  // namespace

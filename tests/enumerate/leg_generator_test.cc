@@ -192,8 +192,8 @@ TEST(LegGenerator, EachLegOnceInDeterministicOrder) {
 // Regression values, equal to the brute force above with the engine's
 // closure of this version: a closure that derives more (or less) changes
 // which matrices are closed, hence these counts (and the catalogue's legs).
-constexpr long kLegsByJoints[] = {0, 2, 12, 123, 1511};
-constexpr long kLegsWithFiveJoints = 16713;
+constexpr long kLegsByJoints[] = {0, 2, 12, 166, 3044};
+constexpr long kLegsWithFiveJoints = 49051;
 
 TEST(LegGenerator, CountsByJointCount) {
   GenerationStats stats;
@@ -252,22 +252,36 @@ TEST(LegGenerator, KnownNonMembers) {
   const std::vector<GeneratedLeg>& legs = LegsUpToFour();
   EXPECT_EQ(Find(legs, "R||R||R||R"), nullptr);
   EXPECT_EQ(CheckLeg(MatrixOf("R||R||R||R")).status, LegStatus::kDegenerate);
-  // R1||R3 across an R2 parallel to neither: lost when R2 turns; and with the
-  // platform's orientation held it survives only because R2 is then locked.
-  EXPECT_EQ(Find(legs, "R-R-R; 1||3"), nullptr);
-  const LegCheck lost = CheckLeg(MatrixOf("R-R-R; 1||3"));
-  EXPECT_EQ(lost.status, LegStatus::kLocked) << lost.detail;
-  EXPECT_EQ(ClassifyKeeping(engine::CloseLeg(engine::ParseChain("R-R-R; 1||3", "leg 1"))).keeping,
-            Keeping::kOrientation);
   // Lost in any motion: a common point across a P at an angle, coaxial
   // across anything that is not along the line.
   EXPECT_EQ(CheckLeg(MatrixOf("R-P-R; 1*3")).status, LegStatus::kNotKeepable);
   EXPECT_EQ(CheckLeg(MatrixOf("R-R-R-R; 2||4")).status, LegStatus::kNotKeepable);
-  EXPECT_EQ(CheckLeg(MatrixOf("R*R-R; 1_|_3")).status, LegStatus::kLocked);
-  EXPECT_EQ(CheckLeg(MatrixOf("R_|_R-R-R; 1||4")).status, LegStatus::kLocked);
   // Not closed: the closure adds 1||3.
   EXPECT_EQ(CheckLeg({{8, 1, 0}, {1, 8, 1}, {0, 1, 8}}).status, LegStatus::kNotClosed);
   EXPECT_EQ(CheckLeg(MatrixOf("R||R_|_R; 1_|_3")).status, LegStatus::kValid);
+}
+
+// Relations that hold while the platform keeps its orientation are kept even
+// where that motion locks a joint (leg_generator.cc, "Held platform
+// orientation"): R1||R3 across an R2 parallel to neither is lost when R2
+// turns, and with the orientation held R2 cannot turn, so 1||3 holds.
+TEST(LegGenerator, OrientationKeptLegsWithALockedJoint) {
+  const std::vector<GeneratedLeg>& legs = LegsUpToFour();
+  for (const char* chain : {"R-R-R; 1||3", "R*R-R; 1_|_3", "R_|_R-R-R; 1||4"}) {
+    const GeneratedLeg* leg = Find(legs, chain);
+    ASSERT_NE(leg, nullptr) << chain;
+    EXPECT_FALSE(leg->leg_invariant) << chain;
+    EXPECT_EQ(ClassifyKeeping(engine::CloseLeg(engine::ParseChain(chain, "leg 1"))).keeping,
+              Keeping::kOrientation)
+        << chain;
+  }
+  // The issue's two legs of translational 3-leg mechanisms (a peer
+  // catalogue's): R4, resp. R2, is idle while the platform translates.
+  for (const char* chain : {"P-R||R_|_R_|_R; 2||5", "P_|_R_|_R||R||R; 1||3"}) {
+    const LegCheck check = CheckLeg(MatrixOf(chain));
+    EXPECT_EQ(check.status, LegStatus::kValid) << chain << ": " << check.detail;
+    EXPECT_FALSE(check.leg_invariant) << chain;
+  }
 }
 
 TEST(LegGenerator, CanonicalForms) {
@@ -391,6 +405,22 @@ Eigen::MatrixXd AngularJacobian(const Closure& c, const std::vector<Axis>& moved
   return jacobian;
 }
 
+// Rank of the joint twists at the home pose: R = (u, p x u), P = (0, u).
+int TwistRank(const Closure& c, const std::vector<Axis>& axes) {
+  Eigen::MatrixXd twists(6, c.size());
+  for (int k = 0; k < c.size(); ++k) {
+    const Axis& axis = axes[k];
+    if (c.type(k) == JointType::kRevolute) {
+      twists.col(k) << axis.direction, axis.point.cross(axis.direction);
+    } else {
+      twists.col(k) << Eigen::Vector3d::Zero(), axis.direction;
+    }
+  }
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(twists);
+  lu.setThreshold(1e-9);
+  return static_cast<int>(lu.rank());
+}
+
 struct HeldWalk {
   std::string broken;          // first relation lost, empty if none
   std::vector<double> moved;   // largest |q_k| reached
@@ -452,7 +482,12 @@ struct Verdicts {
   int kept = 0;
   int lost = 0;
   int orientation = 0;
-  int locked = 0;
+  int locked = 0;              // orientation-kept, with a joint locked
+  int held_lost = 0;           // lost, checked with the orientation held
+  int kept_by_a_lock = 0;      // ... where that motion kept every relation
+                               // and locked a joint
+  int held_kept_but_lost = 0;  // ... kept every relation, moved every joint
+  std::vector<std::string> examples;
 };
 
 // The rules against the motion, for one closed matrix; counts what it saw.
@@ -482,33 +517,56 @@ void CheckAgainstMotion(const TopologyMatrix& matrix, std::uint64_t seed, Verdic
   ++verdicts->lost;
   EXPECT_NE(broken, "") << Text(matrix) << ": the rules lose " << rule.relation
                         << ", a random motion keeps everything";
-  if (rule.keeping != Keeping::kOrientation) return;
-  // Held orientation: the rules say every relation holds; the lock verdict
-  // of CheckLeg must match which joints the walk can move.
   const LegCheck check = CheckLeg(matrix);
-  if (check.status != LegStatus::kValid && check.status != LegStatus::kLocked &&
+  if (check.status != LegStatus::kValid && check.status != LegStatus::kNotKeepable &&
       check.status != LegStatus::kNotCanonical) {
-    return;  // rejected before the lock was decided (degenerate, lost class)
+    return;  // rejected for another reason (degenerate, no generic geometry)
   }
-  ++verdicts->orientation;
-  bool some_locked = false;
+  if (TwistRank(mechanism->closure(), home.axes) < static_cast<int>(matrix.size())) {
+    return;  // degenerate (R/R/R-R; 1/4), which the lost relation may mask
+  }
+  // Held orientation: walks that keep the last link's orientation, and the
+  // joints they move (a joint they never move is locked in that motion).
+  std::string held_broken;
   std::vector<double> moved(matrix.size(), 0.0);
-  for (int w = 0; w < 4; ++w) {
+  for (int w = 0; w < 4 && held_broken.empty(); ++w) {
     const HeldWalk walk = WalkWithOrientationHeld(*mechanism, home, seed + 101 * w, 8);
-    EXPECT_EQ(walk.broken, "") << Text(matrix) << ": lost with the platform's orientation held";
+    held_broken = walk.broken;
     for (std::size_t k = 0; k < moved.size(); ++k) moved[k] = std::max(moved[k], walk.moved[k]);
   }
+  bool some_locked = false;
   for (std::size_t k = 0; k < moved.size(); ++k) {
-    if (mechanism->closure().type(static_cast<int>(k)) == JointType::kRevolute &&
-        moved[k] < kMovedThreshold) {
-      some_locked = true;
-    }
+    some_locked |= mechanism->closure().type(static_cast<int>(k)) == JointType::kRevolute &&
+                   moved[k] < kMovedThreshold;
   }
-  verdicts->locked += some_locked;
-  std::string reached;
-  for (double value : moved) reached += " " + std::to_string(value);
-  EXPECT_EQ(check.status == LegStatus::kLocked, some_locked)
-      << Text(matrix) << ": " << check.detail << "; largest joint values reached:" << reached;
+  if (rule.keeping == Keeping::kOrientation) {
+    // Every relation holds in that motion, and the leg is emitted whether or
+    // not the motion locks a joint.
+    ++verdicts->orientation;
+    verdicts->locked += some_locked;
+    EXPECT_EQ(held_broken, "") << Text(matrix) << ": lost with the platform's orientation held";
+    EXPECT_NE(check.status, LegStatus::kNotKeepable) << Text(matrix) << ": " << check.detail;
+    return;
+  }
+  // Lost: completeness of the held-orientation rule. Where that motion
+  // moves every joint, some relation breaks in it too (else the generator
+  // would miss a leg). Where it locks one, a relation across the locked
+  // joint can survive (R-R-R-R; 2||4: R1 and R3 locked, R2 and R4
+  // counter-rotate); the rules do not see locks, those are only counted.
+  ++verdicts->held_lost;
+  if (!held_broken.empty()) return;
+  if (some_locked) {
+    ++verdicts->kept_by_a_lock;
+    return;
+  }
+  ++verdicts->held_kept_but_lost;
+  if (verdicts->examples.size() < 8) verdicts->examples.push_back(Text(matrix));
+}
+
+std::string Examples(const Verdicts& verdicts) {
+  std::string text;
+  for (const std::string& example : verdicts.examples) text += "\n  " + example;
+  return text;
 }
 
 // Every closed, consistent matrix with up to four joints, degenerate or not:
@@ -524,11 +582,15 @@ TEST(LegInvariance, RulesMatchFiniteMotionUpToFourJoints) {
   }
   std::cout << "[ motion   ] kept " << verdicts.kept << ", lost " << verdicts.lost
             << ", orientation-kept " << verdicts.orientation << " (locked " << verdicts.locked
-            << "), implied classes skipped " << verdicts.implied << "\n";
+            << "), lost and checked with the orientation held " << verdicts.held_lost
+            << " (kept by a lock " << verdicts.kept_by_a_lock << "), implied classes skipped " << verdicts.implied << "\n";
   EXPECT_GT(verdicts.kept, 2000);
   EXPECT_GT(verdicts.lost, 5000);
   EXPECT_GT(verdicts.orientation, 1000);
   EXPECT_GT(verdicts.locked, 500);
+  EXPECT_GT(verdicts.held_lost, 1000);
+  EXPECT_EQ(verdicts.held_kept_but_lost, 0)
+      << "relations the held-orientation motion keeps, the rules lose:" << Examples(verdicts);
 }
 
 // Random legs of 5 and 6 joints with many relations (a seeded sample: the
@@ -567,9 +629,12 @@ TEST(LegInvariance, RulesMatchFiniteMotionOnFiveAndSixJoints) {
   }
   std::cout << "[ motion   ] 5-6 joints: kept " << verdicts.kept << ", lost " << verdicts.lost
             << ", orientation-kept " << verdicts.orientation << " (locked " << verdicts.locked
-            << "), implied classes skipped " << verdicts.implied << "\n";
+            << "), lost and checked with the orientation held " << verdicts.held_lost
+            << " (kept by a lock " << verdicts.kept_by_a_lock << "), implied classes skipped " << verdicts.implied << "\n";
   EXPECT_GT(verdicts.kept, 100);
   EXPECT_GT(verdicts.lost, 100);
+  EXPECT_EQ(verdicts.held_kept_but_lost, 0)
+      << "relations the held-orientation motion keeps, the rules lose:" << Examples(verdicts);
 }
 
 // Tsai's leg: 2||4 survives every motion (only a P between), 1||5 only with
