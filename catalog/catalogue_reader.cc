@@ -333,12 +333,28 @@ std::vector<CatalogueEntry> CatalogueReader::Query(const Filter& filter) {
 
 namespace {
 
+// The clause closures of the stored legs a scan has met, by leg id: the
+// mechanism of a row is built the way the enumerator built it (its legs'
+// closures, then the presets), each leg closed once per scan, not once per
+// row.
+using LegClosures = std::map<std::int64_t, engine::Closure>;
+
 // Whether a decoded row passes the checks that run on the stored data in C++
 // (no column holds them).
-bool PassesComputedChecks(const Filter& filter, const CatalogueEntry& entry) {
+bool PassesComputedChecks(const Filter& filter, const CatalogueEntry& entry,
+                          LegClosures& leg_closures) {
   if (!filter.hide_degenerate) return true;
   try {
-    const engine::Mechanism mechanism(SpecOfEntry(entry));
+    engine::MechanismSpec spec = SpecOfEntry(entry);
+    std::vector<const engine::Closure*> closures;
+    for (std::size_t l = 0; l < spec.legs.size(); ++l) {
+      auto found = leg_closures.find(entry.legs[l].id);
+      if (found == leg_closures.end()) {
+        found = leg_closures.emplace(entry.legs[l].id, engine::LegClauseClosure(spec.legs[l])).first;
+      }
+      closures.push_back(&found->second);
+    }
+    const engine::Mechanism mechanism(std::move(spec), closures);
     return !engine::FindDegenerateGeometry(mechanism).any();
   } catch (const InvalidMechanism&) {
     return false;  // a stored row that no longer closes is not shown as a design
@@ -361,10 +377,11 @@ void CatalogueReader::Scan(const Filter& filter,
   BindAll(select, query.values, index);
   if (sql_limit) select.Bind(index++, *filter.limit);
   CatalogueEntry entry;
+  LegClosures leg_closures;
   try {
     while (select.Step()) {
       impl_->Decode(select, entry);
-      if (!PassesComputedChecks(filter, entry)) continue;
+      if (!PassesComputedChecks(filter, entry, leg_closures)) continue;
       if (!visit(entry)) return;
     }
   } catch (const SqliteError& e) {

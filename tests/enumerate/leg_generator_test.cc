@@ -20,6 +20,7 @@
 #include "engine/error.h"
 #include "engine/geometric_realisation.h"
 #include "engine/leg_closure.h"
+#include "engine/loop_kinematics.h"
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
 #include "engine/screw_check.h"
@@ -408,14 +409,7 @@ Eigen::MatrixXd AngularJacobian(const Closure& c, const std::vector<Axis>& moved
 // Rank of the joint twists at the home pose: R = (u, p x u), P = (0, u).
 int TwistRank(const Closure& c, const std::vector<Axis>& axes) {
   Eigen::MatrixXd twists(6, c.size());
-  for (int k = 0; k < c.size(); ++k) {
-    const Axis& axis = axes[k];
-    if (c.type(k) == JointType::kRevolute) {
-      twists.col(k) << axis.direction, axis.point.cross(axis.direction);
-    } else {
-      twists.col(k) << Eigen::Vector3d::Zero(), axis.direction;
-    }
-  }
+  for (int k = 0; k < c.size(); ++k) twists.col(k) = engine::JointTwist(c.type(k), axes[k]);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(twists);
   lu.setThreshold(1e-9);
   return static_cast<int>(lu.rank());
