@@ -102,112 +102,122 @@ std::string BaseActuatedSql() {
       bits::kBeyondFirstPositions, bits::kMaskBits, bits::kFirstJointsMask);
 }
 
-QuerySql BuildQuery(const Filter& filter) {
-  QuerySql query;
-  std::vector<std::string> terms;
-  const bool motion = filter.t && filter.r;
-  if (motion) {
+/// WHERE terms and their bound values, in the order the terms are joined.
+struct Terms {
+  std::vector<std::string> sql;
+  std::vector<SqlValue> values;
+  void Add(std::string term) { sql.push_back(std::move(term)); }
+  void Add(std::string term, SqlValue value) {
+    sql.push_back(std::move(term));
+    values.push_back(std::move(value));
+  }
+};
+
+// The motion: t and r on poc_key (or r alone on code), leg count, DOF.
+void AddMotionTerms(const Filter& filter, Terms& terms) {
+  if (filter.t && filter.r) {
     // Both fixed: one contiguous range of poc_key, already in simplest-first
     // order (joints, then k) in the index.
     const std::int64_t low = PocKey(*filter.t, *filter.r, 0, 0);
-    terms.push_back("poc_key BETWEEN ? AND ?");
-    query.values.push_back(low);
-    query.values.push_back(low + (std::int64_t{1} << code_bits::kR.shift) - 1);
+    terms.Add("poc_key BETWEEN ? AND ?", low);
+    terms.values.push_back(low + (std::int64_t{1} << code_bits::kR.shift) - 1);
   } else if (filter.t) {
     const std::int64_t low = PocKey(*filter.t, 0, 0, 0);
-    terms.push_back("poc_key BETWEEN ? AND ?");
-    query.values.push_back(low);
-    query.values.push_back(low + (std::int64_t{1} << code_bits::kT.shift) - 1);
+    terms.Add("poc_key BETWEEN ? AND ?", low);
+    terms.values.push_back(low + (std::int64_t{1} << code_bits::kT.shift) - 1);
   } else if (filter.r) {
-    terms.push_back(CodeSql(code_bits::kR) + " = ?");
-    query.values.push_back(std::int64_t{*filter.r});
+    terms.Add(CodeSql(code_bits::kR) + " = ?", std::int64_t{*filter.r});
   }
   if (filter.legs) {
     // Written on poc_key when the index is used, so SQLite tests it on the
     // index entry before reading the row.
-    terms.push_back(FieldSql(code_bits::kLegCount, filter.t ? "poc_key" : "code") + " = ?");
-    query.values.push_back(std::int64_t{*filter.legs});
+    terms.Add(FieldSql(code_bits::kLegCount, filter.t ? "poc_key" : "code") + " = ?",
+              std::int64_t{*filter.legs});
   }
-  if (filter.dof) {
-    terms.push_back(CodeSql(code_bits::kDof) + " = ?");
-    query.values.push_back(std::int64_t{*filter.dof});
-  }
-  if (filter.mobile_only) terms.push_back(CodeSql(code_bits::kDof) + " > 0");
+  if (filter.dof) terms.Add(CodeSql(code_bits::kDof) + " = ?", std::int64_t{*filter.dof});
+  if (filter.mobile_only) terms.Add(CodeSql(code_bits::kDof) + " > 0");
+}
+
+// The finite motion's class, the actuation, overconstraints and presets.
+void AddRowTerms(const Filter& filter, Terms& terms) {
   // mechanisms.motion, bits of row_codec.h's motion_bits.
   if (filter.regular_only) {
     // Regular and decided: an undecided finite analysis keeps class 0.
-    terms.push_back(fmt::format("{} = 0 AND {} = 0", FieldSql(motion_bits::kClass, "motion"),
-                                FieldSql(motion_bits::kUndecided, "motion")));
+    terms.Add(fmt::format("{} = 0 AND {} = 0", FieldSql(motion_bits::kClass, "motion"),
+                          FieldSql(motion_bits::kUndecided, "motion")));
   }
-  if (filter.pure_only) terms.push_back(FieldSql(motion_bits::kPure, "motion") + " = 1");
+  if (filter.pure_only) terms.Add(FieldSql(motion_bits::kPure, "motion") + " = 1");
   // mechanisms.actuation, bits of row_codec.h's actuation_bits: decided, with
   // a valid scheme (a NULL actuation, not checked, fails both).
   if (filter.actuated_any || filter.actuated_base) {
     const std::string undecided = FieldSql(actuation_bits::kUndecided, "actuation");
-    terms.push_back(fmt::format("{} = 0 AND {} > 0", undecided, SchemeCountSql()));
+    terms.Add(fmt::format("{} = 0 AND {} > 0", undecided, SchemeCountSql()));
   }
-  if (filter.actuated_base) terms.push_back(BaseActuatedSql());
+  if (filter.actuated_base) terms.Add(BaseActuatedSql());
   if (filter.max_overconstraints) {
-    terms.push_back(OverconstraintsSql() + " <= ?");
-    query.values.push_back(std::int64_t{*filter.max_overconstraints});
+    terms.Add(OverconstraintsSql() + " <= ?", std::int64_t{*filter.max_overconstraints});
   }
   if (filter.base) {
-    terms.push_back(CodeSql(code_bits::kBase) + " = ?");
-    query.values.push_back(static_cast<std::int64_t>(*filter.base));
+    terms.Add(CodeSql(code_bits::kBase) + " = ?", static_cast<std::int64_t>(*filter.base));
   }
   if (filter.platform) {
-    terms.push_back(CodeSql(code_bits::kPlatform) + " = ?");
-    query.values.push_back(static_cast<std::int64_t>(*filter.platform));
+    terms.Add(CodeSql(code_bits::kPlatform) + " = ?",
+              static_cast<std::int64_t>(*filter.platform));
   }
-  // Conditions on every leg: on the leg of a symmetric row, on each leg of a
-  // leg set.
-  std::vector<std::string> leg_terms;
-  std::vector<SqlValue> leg_values;
-  if (filter.max_leg_joints) {
-    leg_terms.push_back("l.joints <= ?");
-    leg_values.push_back(std::int64_t{*filter.max_leg_joints});
-  }
+}
+
+// Conditions on every leg: on the leg of a symmetric row, on each leg of a
+// leg set (the leg terms' values bound once for each branch).
+void AddEveryLegTerm(const Filter& filter, Terms& terms) {
+  Terms leg;
+  if (filter.max_leg_joints) leg.Add("l.joints <= ?", std::int64_t{*filter.max_leg_joints});
   if (filter.max_leg_prismatic) {
-    leg_terms.push_back(PrismaticSql("l") + " <= ?");
-    leg_values.push_back(std::int64_t{*filter.max_leg_prismatic});
+    leg.Add(PrismaticSql("l") + " <= ?", std::int64_t{*filter.max_leg_prismatic});
   }
-  if (filter.leg_type) {
-    leg_terms.push_back(LettersSql("l") + " = ?");
-    leg_values.push_back(NormalizeLegType(*filter.leg_type));
+  if (filter.leg_type) leg.Add(LettersSql("l") + " = ?", NormalizeLegType(*filter.leg_type));
+  if (leg.sql.empty()) return;
+  std::string every_leg;
+  for (std::size_t i = 0; i < leg.sql.size(); ++i) {
+    every_leg += (i == 0 ? "" : " AND ") + leg.sql[i];
   }
-  if (!leg_terms.empty()) {
-    std::string every_leg;
-    for (std::size_t i = 0; i < leg_terms.size(); ++i) {
-      every_leg += (i == 0 ? "" : " AND ") + leg_terms[i];
-    }
-    terms.push_back(fmt::format(
-        "(CASE WHEN leg_ref > 0 THEN leg_ref IN (SELECT l.id FROM legs AS l WHERE {0}) "
-        "ELSE NOT EXISTS (SELECT 1 FROM leg_sets AS s, json_each(s.legs) AS j JOIN legs AS l "
-        "ON l.id = j.value WHERE s.id = -leg_ref AND NOT ({0})) END)",
-        every_leg));
-    for (int twice = 0; twice < 2; ++twice) {
-      query.values.insert(query.values.end(), leg_values.begin(), leg_values.end());
-    }
+  terms.Add(fmt::format(
+      "(CASE WHEN leg_ref > 0 THEN leg_ref IN (SELECT l.id FROM legs AS l WHERE {0}) "
+      "ELSE NOT EXISTS (SELECT 1 FROM leg_sets AS s, json_each(s.legs) AS j JOIN legs AS l "
+      "ON l.id = j.value WHERE s.id = -leg_ref AND NOT ({0})) END)",
+      every_leg));
+  for (int twice = 0; twice < 2; ++twice) {
+    terms.values.insert(terms.values.end(), leg.values.begin(), leg.values.end());
   }
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    query.where += (i == 0 ? " WHERE " : " AND ") + terms[i];
+}
+
+std::string OrderSql(const Filter& filter) {
+  if (filter.order == Order::kId) return " ORDER BY id";
+  // The bits below t and r are joints * 8 + k: fewest joints, then fewest
+  // legs (the index order when t and r are fixed: SQLite sorts only within
+  // each index group, and stops early under a LIMIT). Then the tie-breakers
+  // of Order::kSimplestFirst: prismatic joints, overconstraints, agreeing
+  // full-cycle rows (checked, full cycle and agrees all set), general base,
+  // general platform.
+  const BitField joints_then_legs{0, code_bits::kJoints.End()};
+  const bool motion = filter.t && filter.r;
+  return fmt::format(" ORDER BY {}, {}, {}, {} * {} * {} DESC, {} <> 0, {} <> 0, id",
+                     motion ? "poc_key" : CodeSql(joints_then_legs), RowPrismaticSql(),
+                     OverconstraintsSql(), CodeSql(code_bits::kChecked),
+                     CodeSql(code_bits::kFullCycle), CodeSql(code_bits::kAgrees),
+                     CodeSql(code_bits::kBase), CodeSql(code_bits::kPlatform));
+}
+
+QuerySql BuildQuery(const Filter& filter) {
+  Terms terms;
+  AddMotionTerms(filter, terms);
+  AddRowTerms(filter, terms);
+  AddEveryLegTerm(filter, terms);
+  QuerySql query;
+  for (std::size_t i = 0; i < terms.sql.size(); ++i) {
+    query.where += (i == 0 ? " WHERE " : " AND ") + terms.sql[i];
   }
-  if (filter.order == Order::kId) {
-    query.order = " ORDER BY id";
-  } else {
-    // The bits below t and r are joints * 8 + k: fewest joints, then fewest
-    // legs (the index order when t and r are fixed: SQLite sorts only within
-    // each index group, and stops early under a LIMIT). Then the tie-breakers
-    // of Order::kSimplestFirst: prismatic joints, overconstraints, agreeing
-    // full-cycle rows (checked, full cycle and agrees all set), general base,
-    // general platform.
-    const BitField joints_then_legs{0, code_bits::kJoints.End()};
-    query.order = fmt::format(" ORDER BY {}, {}, {}, {} * {} * {} DESC, {} <> 0, {} <> 0, id",
-                              motion ? "poc_key" : CodeSql(joints_then_legs), RowPrismaticSql(),
-                              OverconstraintsSql(), CodeSql(code_bits::kChecked),
-                              CodeSql(code_bits::kFullCycle), CodeSql(code_bits::kAgrees),
-                              CodeSql(code_bits::kBase), CodeSql(code_bits::kPlatform));
-  }
+  query.values = std::move(terms.values);
+  query.order = OrderSql(filter);
   return query;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <thread>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -48,18 +49,31 @@ long PeakRssBytes() {
 
 }  // namespace
 
-int RunBench(const BenchOptions& options) {
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+namespace {
+
+// The bench's five runs of the one workload, and the catalogue sizes.
+struct Measured {
+  std::size_t legs = 0;
+  double legs_seconds = 0;
+  std::uint64_t mechanisms = 0;
+  double analyse_seconds = 0, store_seconds = 0, first_order_seconds = 0, verify_seconds = 0,
+         unactuated_seconds = 0;
+  enumerate::PipelineSummary stored, verified;
+  std::uintmax_t legs_bytes = 0, bytes = 0, verified_bytes = 0;
+};
+
+Measured Measure(int threads) {
+  Measured m;
   const auto dir = std::filesystem::temp_directory_path() /
                    fmt::format("pocsynth_bench_{}", static_cast<long>(::getpid()));
   std::filesystem::create_directories(dir);
 
   auto start = std::chrono::steady_clock::now();
   const enumerate::JobLegs legs = enumerate::BuildJobLegs(kMaxJoints);
-  const double legs_seconds = Since(start);
+  m.legs_seconds = Since(start);
+  m.legs = legs.generated.size();
   const enumerate::SymmetricSource source(legs.table.summaries, kLegs, kLegs);
+  m.mechanisms = source.size();
 
   auto run = [&](bool verify, bool store, const std::string& name, bool finite = true,
                  bool actuation = true) {
@@ -99,68 +113,87 @@ int RunBench(const BenchOptions& options) {
     writer.CommitBatch(0);
     writer.FinishRun();
   }
-  const std::uintmax_t legs_bytes = std::filesystem::file_size(dir / "legs.db");
-  const auto [analyse_seconds, analysed] = run(false, false, "analyse");
-  const auto [store_seconds, stored] = run(false, true, "store");
-  const auto [first_order_seconds, first_order] = run(false, true, "first_order", false);
-  const auto [verify_seconds, verified] = run(true, true, "verify");
-  const auto [unactuated_seconds, unactuated] = run(true, true, "verify_unactuated", true, false);
-  const std::uintmax_t bytes = std::filesystem::file_size(dir / "store.db");
+  m.legs_bytes = std::filesystem::file_size(dir / "legs.db");
+  m.analyse_seconds = run(false, false, "analyse").first;
+  std::tie(m.store_seconds, m.stored) = run(false, true, "store");
+  m.first_order_seconds = run(false, true, "first_order", false).first;
+  std::tie(m.verify_seconds, m.verified) = run(true, true, "verify");
+  m.unactuated_seconds = run(true, true, "verify_unactuated", true, false).first;
+  m.bytes = std::filesystem::file_size(dir / "store.db");
   // The default enumeration (numeric check and actuation on mobile rows).
-  const std::uintmax_t verified_bytes = std::filesystem::file_size(dir / "verify.db");
+  m.verified_bytes = std::filesystem::file_size(dir / "verify.db");
   std::filesystem::remove_all(dir);
+  return m;
+}
 
-  const double candidates = static_cast<double>(source.size());
-  nlohmann::json out = {
+nlohmann::json BenchJson(const Measured& m, int threads) {
+  const double candidates = static_cast<double>(m.mechanisms);
+  const auto per_row = [&m](std::uintmax_t bytes, std::uint64_t rows) {
+    return static_cast<double>(bytes - std::min(bytes, m.legs_bytes)) /
+           static_cast<double>(std::max<std::uint64_t>(rows, 1));
+  };
+  return {
       {"workload", fmt::format("symmetric {}-legged mechanisms, legs of up to {} joints", kLegs,
                                kMaxJoints)},
       {"threads", threads},
-      {"legs", legs.generated.size()},
-      {"legs_seconds", legs_seconds},
-      {"mechanisms", source.size()},
-      {"stored", stored.stored},
-      {"analysis_seconds", analyse_seconds},
-      {"analysis_per_second", candidates / analyse_seconds},
-      {"seconds", store_seconds},
-      {"mechanisms_per_second", candidates / store_seconds},
-      {"first_order_seconds", first_order_seconds},
-      {"first_order_mechanisms_per_second", candidates / first_order_seconds},
-      {"finite_to_first_order_ratio", first_order_seconds / store_seconds},
-      {"non_regular", stored.by_class[1] + stored.by_class[2]},
-      {"verified", verified.verified},
-      {"verified_seconds", verify_seconds},
-      {"verified_per_second", static_cast<double>(verified.verified) / verify_seconds},
-      {"verified_without_actuation_seconds", unactuated_seconds},
-      {"actuation_to_without_ratio", unactuated_seconds / verify_seconds},
-      {"catalogue_bytes", bytes},
-      {"catalogue_bytes_per_row", static_cast<double>(bytes - std::min(bytes, legs_bytes)) /
-                                      static_cast<double>(std::max<std::uint64_t>(stored.stored, 1))},
-      {"verified_catalogue_bytes_per_row",
-       static_cast<double>(verified_bytes - std::min(verified_bytes, legs_bytes)) /
-           static_cast<double>(std::max<std::uint64_t>(verified.stored, 1))},
+      {"legs", m.legs},
+      {"legs_seconds", m.legs_seconds},
+      {"mechanisms", m.mechanisms},
+      {"stored", m.stored.stored},
+      {"analysis_seconds", m.analyse_seconds},
+      {"analysis_per_second", candidates / m.analyse_seconds},
+      {"seconds", m.store_seconds},
+      {"mechanisms_per_second", candidates / m.store_seconds},
+      {"first_order_seconds", m.first_order_seconds},
+      {"first_order_mechanisms_per_second", candidates / m.first_order_seconds},
+      {"finite_to_first_order_ratio", m.first_order_seconds / m.store_seconds},
+      {"non_regular", m.stored.by_class[1] + m.stored.by_class[2]},
+      {"verified", m.verified.verified},
+      {"verified_seconds", m.verify_seconds},
+      {"verified_per_second", static_cast<double>(m.verified.verified) / m.verify_seconds},
+      {"verified_without_actuation_seconds", m.unactuated_seconds},
+      {"actuation_to_without_ratio", m.unactuated_seconds / m.verify_seconds},
+      {"catalogue_bytes", m.bytes},
+      {"catalogue_bytes_per_row", per_row(m.bytes, m.stored.stored)},
+      {"verified_catalogue_bytes_per_row", per_row(m.verified_bytes, m.verified.stored)},
       {"peak_rss_bytes", PeakRssBytes()}};
-  if (options.json) {
-    std::printf("%s\n", out.dump(2).c_str());
-    return 0;
-  }
+}
+
+void PrintHuman(const Measured& m, const nlohmann::json& out, int threads) {
+  const double candidates = static_cast<double>(m.mechanisms);
   std::printf("workload: %s, %llu candidates, %d threads\n", out["workload"].get<std::string>().c_str(),
-              static_cast<unsigned long long>(source.size()), threads);
-  std::printf("  leg generation + leg POCs: %zu legs in %.2f s\n", legs.generated.size(), legs_seconds);
-  std::printf("  analysis (POC engine):     %.0f mechanisms/s\n", candidates / analyse_seconds);
+              static_cast<unsigned long long>(m.mechanisms), threads);
+  std::printf("  leg generation + leg POCs: %zu legs in %.2f s\n", m.legs, m.legs_seconds);
+  std::printf("  analysis (POC engine):     %.0f mechanisms/s\n", candidates / m.analyse_seconds);
   std::printf("  end to end with storage:   %.0f mechanisms/s, finite mobility included (%.2f s, %llu rows, %.1f bytes/row)\n",
-              candidates / store_seconds, store_seconds,
-              static_cast<unsigned long long>(stored.stored),
+              candidates / m.store_seconds, m.store_seconds,
+              static_cast<unsigned long long>(m.stored.stored),
               out["catalogue_bytes_per_row"].get<double>());
   std::printf("  first order only:          %.0f mechanisms/s end to end without the finite "
               "analysis (finite/first-order rate %.2f; %llu rows not regular)\n",
-              candidates / first_order_seconds, first_order_seconds / store_seconds,
-              static_cast<unsigned long long>(stored.by_class[1] + stored.by_class[2]));
+              candidates / m.first_order_seconds, m.first_order_seconds / m.store_seconds,
+              static_cast<unsigned long long>(m.stored.by_class[1] + m.stored.by_class[2]));
   std::printf("  with the numeric check:    %.0f mechanisms/s end to end, %.0f verified/s, "
               "actuation schemes included (rate with/without them %.2f; %.1f bytes/row)\n",
-              candidates / verify_seconds, out["verified_per_second"].get<double>(),
-              unactuated_seconds / verify_seconds,
+              candidates / m.verify_seconds, out["verified_per_second"].get<double>(),
+              m.unactuated_seconds / m.verify_seconds,
               out["verified_catalogue_bytes_per_row"].get<double>());
   std::printf("  peak RSS: %.1f MiB\n", static_cast<double>(PeakRssBytes()) / (1 << 20));
+}
+
+}  // namespace
+
+int RunBench(const BenchOptions& options) {
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const Measured measured = Measure(threads);
+  const nlohmann::json out = BenchJson(measured, threads);
+  if (options.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    PrintHuman(measured, out, threads);
+  }
   return 0;
 }
 

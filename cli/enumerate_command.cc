@@ -12,6 +12,7 @@
 #include <regex>
 #include <memory>
 #include <thread>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -105,8 +106,19 @@ std::pair<int, int> ParseShard(const std::string& text) {
 
 namespace {
 
-int Enumerate(const EnumerateOptions& options) {
-  const auto [min_legs, max_legs] = ParseLegRange(options.legs);
+// The job the options describe, every value checked before the catalogue
+// file is created or touched.
+struct Job {
+  int min_legs = 0;
+  int max_legs = 0;
+  std::optional<std::pair<int, int>> target;  // t, r
+  std::optional<std::pair<int, int>> shard;   // i, N
+  int threads = 1;
+};
+
+Job CheckedJob(const EnumerateOptions& options) {
+  Job job;
+  std::tie(job.min_legs, job.max_legs) = ParseLegRange(options.legs);
   if (options.max_joints < 1 || options.max_joints > engine::kMaxLegJoints) {
     throw Error(fmt::format("enumerate: --max-joints {} must be within 1..{}", options.max_joints,
                             engine::kMaxLegJoints));
@@ -118,103 +130,40 @@ int Enumerate(const EnumerateOptions& options) {
     throw Error(fmt::format("enumerate: --threads {} must be 1 or more (0: every core)",
                             options.threads));
   }
-  std::optional<std::pair<int, int>> target;
   if (!options.target.empty()) {
     try {
       const catalog::MotionType motion = catalog::ParseMotionLabel(options.target);
-      target = std::pair(motion.t, motion.r);
+      job.target = std::pair(motion.t, motion.r);
     } catch (const Error& e) {
       throw Error(fmt::format("enumerate: --target: {}", e.what()));
     }
   }
-  std::optional<std::pair<int, int>> shard;
-  if (!options.shard.empty()) shard = ParseShard(options.shard);
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-
-  // Bad input is reported before the catalogue file is created or touched.
+  if (!options.shard.empty()) job.shard = ParseShard(options.shard);
+  job.threads = options.threads > 0
+                    ? options.threads
+                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (std::size_t i = 0; i < options.with_legs.size(); ++i) {
     engine::ParseChain(options.with_legs[i], fmt::format("--with-leg {}", i + 1));
   }
+  return job;
+}
 
-  // The parameters that define the catalogue's content (not the threads).
-  nlohmann::json parameters = {{"legs", {min_legs, max_legs}},
+// The parameters that define the catalogue's content (not the threads).
+std::string ParametersJson(const EnumerateOptions& options, const Job& job) {
+  nlohmann::json parameters = {{"legs", {job.min_legs, job.max_legs}},
                                {"max_joints", options.max_joints},
                                {"target", options.target},
                                {"verify", options.verify}};
-  if (shard) parameters["shard"] = {shard->first, shard->second};
+  if (job.shard) parameters["shard"] = {job.shard->first, job.shard->second};
   if (!options.with_legs.empty()) parameters["with_legs"] = options.with_legs;
-  catalog::WriterOptions writer_options;
-  writer_options.parameters = parameters.dump();
-  writer_options.program_version = ProgramVersion();
-  writer_options.resume = options.resume;
-  catalog::CatalogueWriter writer(options.db, writer_options);
+  return parameters.dump();
+}
 
-  const auto started = std::chrono::steady_clock::now();
-  const enumerate::JobLegs legs = enumerate::BuildJobLegs(options.max_joints, options.with_legs);
-  const std::vector<std::int64_t> leg_ids = AddJobLegs(writer, legs);
-  writer.CommitBatch(writer.resume_point());
-
-  std::unique_ptr<enumerate::MechanismSource> source;
-  if (target) {
-    source = std::make_unique<enumerate::TargetSource>(legs.table.summaries, min_legs, max_legs,
-                                                       target->first, target->second);
-  } else {
-    source = std::make_unique<enumerate::SymmetricSource>(legs.table.summaries, min_legs, max_legs);
-  }
-
-  enumerate::ShardRange range{0, source->size()};
-  if (shard) range = enumerate::PlanShard(*source, shard->first, shard->second);
-  if (!options.limits_given) {
-    // A bare `enumerate` runs a job of minutes on the defaults: say which.
-    std::printf("pocsynth enumerate: --legs %s --max-joints %d%s: %zu legs of 1..%d joints, "
-                "%llu candidates, numeric check: %s, into %s (Ctrl-C stops; --resume "
-                "continues)\n",
-                options.legs.c_str(), options.max_joints,
-                options.target.empty() ? "" : (" --target " + options.target).c_str(),
-                legs.generated.size(), options.max_joints,
-                static_cast<unsigned long long>(range.end - range.begin), options.verify.c_str(),
-                options.db.c_str());
-    std::fflush(stdout);
-  }
-  enumerate::PipelineOptions pipeline;
-  pipeline.threads = threads;
-  // The resume point is an absolute item index (of the whole job).
-  pipeline.begin = std::max(range.begin, static_cast<std::uint64_t>(writer.resume_point()));
-  pipeline.end = range.end;
-  pipeline.analysis.verify_mobile = options.verify == "mobile";
-  pipeline.analysis.verify_all = options.verify == "all";
-  pipeline.stop = &g_interrupted;
-  Progress progress(range.end - range.begin, pipeline.begin - range.begin);
-  pipeline.progress = [&progress](std::uint64_t done) { progress.Update(done); };
-
-  g_interrupted.store(false);
-  auto previous_int = std::signal(SIGINT, OnInterrupt);
-  auto previous_term = std::signal(SIGTERM, OnInterrupt);
-  CatalogueSink sink(writer, leg_ids, pipeline.begin);
-  const enumerate::PipelineSummary summary =
-      enumerate::RunPipeline(*source, legs.table, sink, pipeline);
-  sink.Flush();
-  std::signal(SIGINT, previous_int);
-  std::signal(SIGTERM, previous_term);
-  progress.Finish();
-
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (g_interrupted.load()) {
-    writer.FinishRun(catalog::RunStatus::kInterrupted);
-    std::fprintf(stderr,
-                 "pocsynth: interrupted after %llu of %llu candidates; continue with "
-                 "`pocsynth enumerate --resume` and the same parameters\n",
-                 static_cast<unsigned long long>(pipeline.begin - range.begin + summary.items),
-                 static_cast<unsigned long long>(range.end - range.begin));
-    return 130;
-  }
-  writer.FinishRun(catalog::RunStatus::kFinished);
-
-  // The final summary: counts, rows by finite-mobility class, and mechanisms
-  // by POC label.
+// The final summary: counts, rows by finite-mobility class and by
+// actuation, and mechanisms by POC label.
+void PrintSummary(const EnumerateOptions& options, const enumerate::JobLegs& legs,
+                  const enumerate::PipelineSummary& summary, double seconds, int threads,
+                  catalog::CatalogueWriter& writer) {
   std::map<int, int> legs_by_joints;
   for (const auto& leg : legs.generated) ++legs_by_joints[leg.joint_count];
   std::printf("catalogue %s: %zu legs (", options.db.c_str(), legs.generated.size());
@@ -250,6 +199,81 @@ int Enumerate(const EnumerateOptions& options) {
   for (const auto& count : reader.CountByLabel()) {
     std::printf("  %-6s %lld\n", count.label.c_str(), static_cast<long long>(count.count));
   }
+}
+
+std::unique_ptr<enumerate::MechanismSource> SourceOf(const Job& job,
+                                                     const enumerate::JobLegs& legs) {
+  if (job.target) {
+    return std::make_unique<enumerate::TargetSource>(legs.table.summaries, job.min_legs,
+                                                     job.max_legs, job.target->first,
+                                                     job.target->second);
+  }
+  return std::make_unique<enumerate::SymmetricSource>(legs.table.summaries, job.min_legs,
+                                                      job.max_legs);
+}
+
+int Enumerate(const EnumerateOptions& options) {
+  const Job job = CheckedJob(options);
+  catalog::WriterOptions writer_options;
+  writer_options.parameters = ParametersJson(options, job);
+  writer_options.program_version = ProgramVersion();
+  writer_options.resume = options.resume;
+  catalog::CatalogueWriter writer(options.db, writer_options);
+
+  const auto started = std::chrono::steady_clock::now();
+  const enumerate::JobLegs legs = enumerate::BuildJobLegs(options.max_joints, options.with_legs);
+  const std::vector<std::int64_t> leg_ids = AddJobLegs(writer, legs);
+  writer.CommitBatch(writer.resume_point());
+  const std::unique_ptr<enumerate::MechanismSource> source = SourceOf(job, legs);
+  enumerate::ShardRange range{0, source->size()};
+  if (job.shard) range = enumerate::PlanShard(*source, job.shard->first, job.shard->second);
+  if (!options.limits_given) {
+    // A bare `enumerate` runs a job of minutes on the defaults: say which.
+    std::printf("pocsynth enumerate: --legs %s --max-joints %d%s: %zu legs of 1..%d joints, "
+                "%llu candidates, numeric check: %s, into %s (Ctrl-C stops; --resume "
+                "continues)\n",
+                options.legs.c_str(), options.max_joints,
+                options.target.empty() ? "" : (" --target " + options.target).c_str(),
+                legs.generated.size(), options.max_joints,
+                static_cast<unsigned long long>(range.end - range.begin), options.verify.c_str(),
+                options.db.c_str());
+    std::fflush(stdout);
+  }
+  enumerate::PipelineOptions pipeline;
+  pipeline.threads = job.threads;
+  // The resume point is an absolute item index (of the whole job).
+  pipeline.begin = std::max(range.begin, static_cast<std::uint64_t>(writer.resume_point()));
+  pipeline.end = range.end;
+  pipeline.analysis.verify_mobile = options.verify == "mobile";
+  pipeline.analysis.verify_all = options.verify == "all";
+  pipeline.stop = &g_interrupted;
+  Progress progress(range.end - range.begin, pipeline.begin - range.begin);
+  pipeline.progress = [&progress](std::uint64_t done) { progress.Update(done); };
+
+  g_interrupted.store(false);
+  auto previous_int = std::signal(SIGINT, OnInterrupt);
+  auto previous_term = std::signal(SIGTERM, OnInterrupt);
+  CatalogueSink sink(writer, leg_ids, pipeline.begin);
+  const enumerate::PipelineSummary summary =
+      enumerate::RunPipeline(*source, legs.table, sink, pipeline);
+  sink.Flush();
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  progress.Finish();
+
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (g_interrupted.load()) {
+    writer.FinishRun(catalog::RunStatus::kInterrupted);
+    std::fprintf(stderr,
+                 "pocsynth: interrupted after %llu of %llu candidates; continue with "
+                 "`pocsynth enumerate --resume` and the same parameters\n",
+                 static_cast<unsigned long long>(pipeline.begin - range.begin + summary.items),
+                 static_cast<unsigned long long>(range.end - range.begin));
+    return 130;
+  }
+  writer.FinishRun(catalog::RunStatus::kFinished);
+  PrintSummary(options, legs, summary, seconds, job.threads, writer);
   return 0;
 }
 

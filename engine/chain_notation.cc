@@ -336,18 +336,17 @@ struct ChainJoint {
   std::string op_before;  // empty for the first joint
 };
 
-}  // namespace
-
-std::string CompactChain(std::string_view chain) {
-  const std::size_t clauses_at = std::min(chain.find(';'), chain.size());
-  const std::string_view head = chain.substr(0, clauses_at);
+// The neighbour part of a chain as R/P letters with their operators; nothing
+// where it is not letters joined by single operators (then the chain is
+// left as it is).
+std::optional<std::vector<ChainJoint>> NeighbourJoints(std::string_view head) {
   std::vector<ChainJoint> joints;
   std::size_t pos = 0;
   std::string op;
   while (pos < head.size()) {
     const char c = head[pos];
     if (c == 'R' || c == 'P') {
-      if (joints.empty() != op.empty()) return std::string(chain);
+      if (joints.empty() != op.empty()) return std::nullopt;
       joints.push_back({c, op});
       op.clear();
       ++pos;
@@ -356,72 +355,104 @@ std::string CompactChain(std::string_view chain) {
     bool matched = false;
     for (const auto& candidate : kOperators) {
       if (head.substr(pos, candidate.text.size()) == candidate.text) {
-        if (!op.empty()) return std::string(chain);
+        if (!op.empty()) return std::nullopt;
         op = std::string(candidate.text);
         pos += candidate.text.size();
         matched = true;
         break;
       }
     }
-    if (!matched) return std::string(chain);
+    if (!matched) return std::nullopt;
   }
-  if (joints.empty() || !op.empty()) return std::string(chain);
-  const auto relation_of = [](const std::string& text) {
-    for (const auto& candidate : kOperators) {
-      if (candidate.text == text) return candidate.relation;
+  if (joints.empty() || !op.empty()) return std::nullopt;
+  return joints;
+}
+
+Relation RelationOfOperator(const std::string& text) {
+  for (const auto& candidate : kOperators) {
+    if (candidate.text == text) return candidate.relation;
+  }
+  return Relation::kArbitrary;
+}
+
+// Runs of joints written as one letter: S (R*R*R), U (R_|_R), C (R||P or
+// coaxial), each run free of an earlier one.
+class LetterGroups {
+ public:
+  explicit LetterGroups(const std::vector<ChainJoint>& joints)
+      : joints_(joints),
+        f_(static_cast<int>(joints.size())),
+        letter_at_(f_),
+        group_size_(f_, 1),
+        taken_(f_, 0) {
+    for (int j = 0; j < f_; ++j) letter_at_[j] = joints[j].letter;
+    // S first (it holds the most), then U, then C, each left to right.
+    for (int j = 0; j + 2 < f_; ++j) {
+      if (Revolutes(j, 3) && Op(j + 1) == Relation::kCommonPoint &&
+          Op(j + 2) == Relation::kCommonPoint) {
+        Take(j, 3, 'S');
+      }
     }
-    return Relation::kArbitrary;
-  };
-  const int f = static_cast<int>(joints.size());
-  // letter_at[j]: the letter that starts at joint j ('\0' inside a group).
-  std::vector<char> letter_at(f);
-  std::vector<int> group_size(f, 1);
-  for (int j = 0; j < f; ++j) letter_at[j] = joints[j].letter;
-  std::vector<char> taken(f, 0);
-  const auto free_run = [&](int first, int length) {
-    if (first + length > f) return false;
+    for (int j = 0; j + 1 < f_; ++j) {
+      if (Revolutes(j, 2) && Op(j + 1) == Relation::kPerpendicular) Take(j, 2, 'U');
+    }
+    for (int j = 0; j + 1 < f_; ++j) {
+      const Relation relation = Op(j + 1);
+      if (FreeRun(j, 2) && joints_[j].letter == 'R' && joints_[j + 1].letter == 'P' &&
+          (relation == Relation::kCoaxial || relation == Relation::kParallel)) {
+        Take(j, 2, 'C');
+      }
+    }
+  }
+
+  std::string Text() const {
+    std::string out;
+    for (int j = 0; j < f_; j += group_size_[j]) {
+      if (j > 0) out += joints_[j].op_before;
+      out += letter_at_[j];
+    }
+    return out;
+  }
+
+ private:
+  Relation Op(int j) const { return RelationOfOperator(joints_[j].op_before); }
+  bool FreeRun(int first, int length) const {
+    if (first + length > f_) return false;
     for (int j = first; j < first + length; ++j) {
-      if (taken[j]) return false;
+      if (taken_[j]) return false;
     }
     return true;
-  };
-  const auto take = [&](int first, int length, char letter) {
+  }
+  bool Revolutes(int first, int length) const {
+    if (!FreeRun(first, length)) return false;
     for (int j = first; j < first + length; ++j) {
-      taken[j] = 1;
-      letter_at[j] = '\0';
+      if (joints_[j].letter != 'R') return false;
     }
-    letter_at[first] = letter;
-    group_size[first] = length;
-  };
-  // S first (it holds the most), then U, then C, each left to right.
-  for (int j = 0; j + 2 < f; ++j) {
-    if (free_run(j, 3) && joints[j].letter == 'R' && joints[j + 1].letter == 'R' &&
-        joints[j + 2].letter == 'R' &&
-        relation_of(joints[j + 1].op_before) == Relation::kCommonPoint &&
-        relation_of(joints[j + 2].op_before) == Relation::kCommonPoint) {
-      take(j, 3, 'S');
+    return true;
+  }
+  void Take(int first, int length, char letter) {
+    for (int j = first; j < first + length; ++j) {
+      taken_[j] = 1;
+      letter_at_[j] = '\0';
     }
+    letter_at_[first] = letter;
+    group_size_[first] = length;
   }
-  for (int j = 0; j + 1 < f; ++j) {
-    if (free_run(j, 2) && joints[j].letter == 'R' && joints[j + 1].letter == 'R' &&
-        relation_of(joints[j + 1].op_before) == Relation::kPerpendicular) {
-      take(j, 2, 'U');
-    }
-  }
-  for (int j = 0; j + 1 < f; ++j) {
-    const Relation relation = relation_of(joints[j + 1].op_before);
-    if (free_run(j, 2) && joints[j].letter == 'R' && joints[j + 1].letter == 'P' &&
-        (relation == Relation::kCoaxial || relation == Relation::kParallel)) {
-      take(j, 2, 'C');
-    }
-  }
-  std::string out;
-  for (int j = 0; j < f; j += group_size[j]) {
-    if (j > 0) out += joints[j].op_before;
-    out += letter_at[j];
-  }
-  out += chain.substr(clauses_at);
-  return out;
+
+  const std::vector<ChainJoint>& joints_;
+  int f_;
+  std::vector<char> letter_at_;  // the letter that starts at joint j ('\0' inside a group)
+  std::vector<int> group_size_;
+  std::vector<char> taken_;
+};
+
+}  // namespace
+
+std::string CompactChain(std::string_view chain) {
+  const std::size_t clauses_at = std::min(chain.find(';'), chain.size());
+  const auto joints = NeighbourJoints(chain.substr(0, clauses_at));
+  if (!joints) return std::string(chain);
+  return LetterGroups(*joints).Text() + std::string(chain.substr(clauses_at));
 }
 
 }  // namespace pocsynth::engine

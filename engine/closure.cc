@@ -283,132 +283,175 @@ void Closure::RebuildTables() {
   }
 }
 
+// Coaxial lines are one line: they share point and plane classes.
+bool Closure::CoaxialLinesShareClasses() {
+  const std::vector<int>& line_root = scratch_line_root_;
+  const int n = size();
+  bool changed = false;
+  for (int i = 0; i < n; ++i) {
+    if (line_root[i] < 0) continue;
+    for (int j = i + 1; j < n; ++j) {
+      if (line_root[j] != line_root[i]) continue;
+      if ((in_point_[i] || in_point_[j]) && !CommonPoint(i, j)) changed |= UnionPoint(i, j);
+      if ((in_plane_[i] || in_plane_[j]) && !Coplanar(i, j)) changed |= UnionPlane(i, j);
+    }
+  }
+  return changed;
+}
+
+// Parallel lines through one common point are coaxial.
+bool Closure::ParallelLinesThroughAPointAreCoaxial() {
+  const std::vector<int>& direction_root = scratch_direction_root_;
+  const std::vector<int>& line_root = scratch_line_root_;
+  const std::vector<int>& point_root = scratch_point_root_;
+  const int n = size();
+  bool changed = false;
+  for (int i = 0; i < n; ++i) {
+    if (point_root[i] < 0) continue;
+    for (int j = i + 1; j < n; ++j) {
+      if (point_root[j] != point_root[i] || direction_root[j] != direction_root[i]) continue;
+      if (line_root[j] != line_root[i] && line_.Union(i, j)) changed = true;
+    }
+  }
+  return changed;
+}
+
+// A line through a point of a plane, with its direction in the plane, lies
+// in the plane: a revolute axis that shares a common point with an axis of a
+// coplanar class and is normal to that class's normal joins the class (only
+// if it is in no other plane class: an axis belongs to at most one). Only
+// once every relation is stated (Finalize): derived earlier, the membership
+// would let a later `#` on that axis merge the two planes, so the closure
+// would depend on the order of the clauses (fuzzer: `R#R*R#R; 1||3` read
+// back from its closed matrix put R4 in the plane of R1, R2).
+bool Closure::LinesThroughAPointOfAPlaneJoinIt() {
+  if (!assume_generic_planes_) return false;
+  const std::vector<int>& point_root = scratch_point_root_;
+  const int n = size();
+  bool changed = false;
+  for (int i = 0; i < n; ++i) {
+    if (types_[i] != JointType::kRevolute || in_plane_[i] || point_root[i] < 0) continue;
+    for (int j = 0; j < n; ++j) {
+      if (j == i || !in_plane_[j] || !CommonPoint(i, j)) continue;
+      if (Perpendicular(i, n + plane_.Find(j))) {
+        UnionPlane(i, j);
+        changed = true;
+        break;
+      }
+    }
+  }
+  return changed;
+}
+
+// Every member direction of a coplanar class is normal to its normal.
+bool Closure::PlaneMembersAreNormalToTheNormal() {
+  const int n = size();
+  bool changed = false;
+  for (int j = 0; j < n; ++j) {
+    if (!in_plane_[j]) continue;
+    const int normal = n + plane_.Find(j);
+    if (!Perpendicular(j, normal)) {
+      perpendicular_.push_back({j, normal});
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// A class normal to itself is a contradiction (this also catches a fourth
+// mutually perpendicular direction, through the common normal).
+void Closure::CheckNoSelfPerpendicular(const std::string& where, const Stated& stated) const {
+  for (const auto& [x, y] : perpendicular_) {
+    if (direction_.Same(x, y)) {
+      Contradiction(where, stated, "a direction would be perpendicular to itself");
+    }
+  }
+}
+
+// Common normal: two classes normal to the same two non-parallel classes
+// are parallel. X and Y normal to A and B means X || Y or A || B; only when
+// A and B are known not to be parallel (perpendicular, or a coplanar preset
+// or plane) is X || Y forced. Joins one pair per call (the tables go stale
+// with it).
+bool Closure::CommonNormalsAreParallel() {
+  RebuildTables();
+  const int nodes = direction_.size();
+  const int words = perpendicular_table_.words();
+  auto popcount = [words](const std::uint64_t* row) {
+    int count = 0;
+    for (int w = 0; w < words; ++w) count += __builtin_popcountll(row[w]);
+    return count;
+  };
+  std::vector<int>& candidates = scratch_candidates_;
+  candidates.clear();
+  for (int x = 0; x < nodes; ++x) {
+    if (popcount(perpendicular_table_.Row(x)) >= 2) candidates.push_back(x);
+  }
+  for (std::size_t cx = 0; cx < candidates.size(); ++cx) {
+    const int x = candidates[cx];
+    const std::uint64_t* px = perpendicular_table_.Row(x);
+    for (std::size_t cy = cx + 1; cy < candidates.size(); ++cy) {
+      const int y = candidates[cy];
+      const std::uint64_t* py = perpendicular_table_.Row(y);
+      bool forced = false;
+      for (int w = 0; w < words && !forced; ++w) {
+        std::uint64_t common = px[w] & py[w];
+        while (common != 0 && !forced) {
+          const int a = 64 * w + __builtin_ctzll(common);
+          common &= common - 1;
+          const std::uint64_t* pa = perpendicular_table_.Row(a);
+          const std::uint64_t* na = not_parallel_table_.Row(a);
+          for (int v = 0; v < words && !forced; ++v) {
+            forced = ((pa[v] | na[v]) & px[v] & py[v]) != 0;
+          }
+        }
+      }
+      if (forced) {
+        direction_.Union(x, y);
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+void Closure::CheckNotParallelKept(const std::string& where, const Stated& stated) const {
+  for (const auto& [x, y] : not_parallel_) {
+    if (direction_.Same(x, y)) {
+      Contradiction(where, stated,
+                    fmt::format("{} and {} must not be parallel", name(x), name(y)));
+    }
+  }
+}
+
+// The rules to a fixpoint. Class roots are read as of the start of a round:
+// a union later in the round can only make a premise read from them miss
+// (classes only grow), never hold falsely, and any union starts another
+// round; actions re-check for real. The common-normal rule, the costliest,
+// runs only in a round where the others changed nothing.
 void Closure::Saturate(const std::string& where, const Stated& stated) {
   const int n = size();
   const int nodes = direction_.size();
-  // Class roots as of the start of a round. A union later in the round can
-  // only make a premise read from them miss (classes only grow), never hold
-  // falsely, and any union starts another round; actions re-check for real.
-  std::vector<int>& direction_root = scratch_direction_root_;
-  std::vector<int>& line_root = scratch_line_root_;
-  std::vector<int>& point_root = scratch_point_root_;
-  std::vector<int>& plane_root = scratch_plane_root_;
-  std::vector<int>& candidates = scratch_candidates_;
-  direction_root.resize(nodes);
-  line_root.resize(n);
-  point_root.resize(n);
-  plane_root.resize(n);
+  scratch_direction_root_.resize(nodes);
+  scratch_line_root_.resize(n);
+  scratch_point_root_.resize(n);
+  scratch_plane_root_.resize(n);
   bool changed = true;
   while (changed) {
-    changed = false;
     RebuildTables();
-    for (int x = 0; x < nodes; ++x) direction_root[x] = direction_.Find(x);
+    for (int x = 0; x < nodes; ++x) scratch_direction_root_[x] = direction_.Find(x);
     for (int j = 0; j < n; ++j) {
-      line_root[j] = types_[j] == JointType::kRevolute ? line_.Find(j) : -1 - j;
-      point_root[j] = in_point_[j] ? point_.Find(j) : -1;
-      plane_root[j] = in_plane_[j] ? plane_.Find(j) : -1;
+      scratch_line_root_[j] = types_[j] == JointType::kRevolute ? line_.Find(j) : -1 - j;
+      scratch_point_root_[j] = in_point_[j] ? point_.Find(j) : -1;
+      scratch_plane_root_[j] = in_plane_[j] ? plane_.Find(j) : -1;
     }
-    // Coaxial lines are one line: they share point and plane classes.
-    for (int i = 0; i < n; ++i) {
-      if (line_root[i] < 0) continue;
-      for (int j = i + 1; j < n; ++j) {
-        if (line_root[j] != line_root[i]) continue;
-        if ((in_point_[i] || in_point_[j]) && !CommonPoint(i, j)) changed |= UnionPoint(i, j);
-        if ((in_plane_[i] || in_plane_[j]) && !Coplanar(i, j)) changed |= UnionPlane(i, j);
-      }
-    }
-    // Parallel lines through one common point are coaxial.
-    for (int i = 0; i < n; ++i) {
-      if (point_root[i] < 0) continue;
-      for (int j = i + 1; j < n; ++j) {
-        if (point_root[j] != point_root[i] || direction_root[j] != direction_root[i]) continue;
-        if (line_root[j] != line_root[i] && line_.Union(i, j)) changed = true;
-      }
-    }
-    // A line through a point of a plane, with its direction in the plane,
-    // lies in the plane: a revolute axis that shares a common point with an
-    // axis of a coplanar class and is normal to that class's normal joins
-    // the class (only if it is in no other plane class: an axis belongs to
-    // at most one). Only once every relation is stated (Finalize): derived
-    // earlier, the membership would let a later `#` on that axis merge the
-    // two planes, so the closure would depend on the order of the clauses
-    // (fuzzer: `R#R*R#R; 1||3` read back from its closed matrix put R4 in
-    // the plane of R1, R2).
-    for (int i = 0; i < n && assume_generic_planes_; ++i) {
-      if (types_[i] != JointType::kRevolute || in_plane_[i] || point_root[i] < 0) continue;
-      for (int j = 0; j < n; ++j) {
-        if (j == i || !in_plane_[j] || !CommonPoint(i, j)) continue;
-        if (Perpendicular(i, n + plane_.Find(j))) {
-          UnionPlane(i, j);
-          changed = true;
-          break;
-        }
-      }
-    }
-    // Every member direction of a coplanar class is normal to its normal.
-    for (int j = 0; j < n; ++j) {
-      if (!in_plane_[j]) continue;
-      const int normal = n + plane_.Find(j);
-      if (!Perpendicular(j, normal)) {
-        perpendicular_.push_back({j, normal});
-        changed = true;
-      }
-    }
-    // A class normal to itself is a contradiction (this also catches a
-    // fourth mutually perpendicular direction, through the common normal).
-    for (const auto& [x, y] : perpendicular_) {
-      if (direction_.Same(x, y)) {
-        Contradiction(where, stated, "a direction would be perpendicular to itself");
-      }
-    }
-    if (!changed) {
-      RebuildTables();
-      // Common normal: two classes normal to the same two non-parallel
-      // classes are parallel. X and Y normal to A and B means X || Y or
-      // A || B; only when A and B are known not to be parallel
-      // (perpendicular, or a coplanar preset or plane) is X || Y forced.
-      const int words = perpendicular_table_.words();
-      auto popcount = [words](const std::uint64_t* row) {
-        int count = 0;
-        for (int w = 0; w < words; ++w) count += __builtin_popcountll(row[w]);
-        return count;
-      };
-      candidates.clear();
-      for (int x = 0; x < nodes; ++x) {
-        if (popcount(perpendicular_table_.Row(x)) >= 2) candidates.push_back(x);
-      }
-      for (std::size_t cx = 0; cx < candidates.size() && !changed; ++cx) {
-        const int x = candidates[cx];
-        const std::uint64_t* px = perpendicular_table_.Row(x);
-        for (std::size_t cy = cx + 1; cy < candidates.size() && !changed; ++cy) {
-          const int y = candidates[cy];
-          const std::uint64_t* py = perpendicular_table_.Row(y);
-          bool forced = false;
-          for (int w = 0; w < words && !forced; ++w) {
-            std::uint64_t common = px[w] & py[w];
-            while (common != 0 && !forced) {
-              const int a = 64 * w + __builtin_ctzll(common);
-              common &= common - 1;
-              const std::uint64_t* pa = perpendicular_table_.Row(a);
-              const std::uint64_t* na = not_parallel_table_.Row(a);
-              for (int v = 0; v < words && !forced; ++v) {
-                forced = ((pa[v] | na[v]) & px[v] & py[v]) != 0;
-              }
-            }
-          }
-          if (forced) {
-            direction_.Union(x, y);
-            changed = true;
-          }
-        }
-      }
-    }
-    for (const auto& [x, y] : not_parallel_) {
-      if (direction_.Same(x, y)) {
-        Contradiction(where, stated,
-                      fmt::format("{} and {} must not be parallel", name(x), name(y)));
-      }
-    }
+    changed = CoaxialLinesShareClasses();
+    changed |= ParallelLinesThroughAPointAreCoaxial();
+    changed |= LinesThroughAPointOfAPlaneJoinIt();
+    changed |= PlaneMembersAreNormalToTheNormal();
+    CheckNoSelfPerpendicular(where, stated);
+    if (!changed) changed = CommonNormalsAreParallel();
+    CheckNotParallelKept(where, stated);
   }
 }
 

@@ -125,6 +125,17 @@ class Closure {
 
   std::string Describe(const Stated& stated) const;
   void Saturate(const std::string& where, const Stated& stated);
+  // Saturate's rules, one round each; true when they joined a class or
+  // added a perpendicular pair. They read the class roots of the round's
+  // start (the scratch_*_root_ arrays).
+  bool CoaxialLinesShareClasses();
+  bool ParallelLinesThroughAPointAreCoaxial();
+  bool LinesThroughAPointOfAPlaneJoinIt();
+  bool PlaneMembersAreNormalToTheNormal();
+  bool CommonNormalsAreParallel();
+  // The contradictions Saturate checks after its rules.
+  void CheckNoSelfPerpendicular(const std::string& where, const Stated& stated) const;
+  void CheckNotParallelKept(const std::string& where, const Stated& stated) const;
   // Rebuilds perpendicular_table_ (and, for the common-normal rule,
   // not_parallel_table_) on the current class representatives.
   void RebuildTables();

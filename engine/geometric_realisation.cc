@@ -146,109 +146,172 @@ double LineDistance(const Axis& a, const Axis& b) {
   return std::abs((b.point - a.point).dot(normal)) / sine;
 }
 
-std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>& axes,
-                                 double tolerance) {
-  const int n = closure.size();
-  POCSYNTH_CHECK(static_cast<int>(axes.size()) == n);
-  for (int j = 0; j < n; ++j) {
-    if (std::abs(axes[j].direction.norm() - 1.0) > tolerance) {
-      return fmt::format("{}: direction is not a unit vector", closure.name(j));
+namespace {
+
+// FindViolatedRelation's checks in its order, each giving the first relation
+// it finds broken (empty: none): unit directions, direction classes,
+// coplanar classes (their normals join the direction classes), the
+// perpendicular and not-parallel pairs of those classes, coaxial lines,
+// common points.
+class RelationCheck {
+ public:
+  RelationCheck(const Closure& closure, const std::vector<Axis>& axes, double tolerance)
+      : closure_(closure),
+        axes_(axes),
+        tolerance_(tolerance),
+        n_(closure.size()),
+        nodes_(closure.DirectionNodeCount()),
+        class_vector_(nodes_, Eigen::Vector3d::Zero()),
+        class_known_(nodes_, 0),
+        class_source_(nodes_, 0),
+        planes_(PlaneMembers(closure)) {}
+
+  std::string Units() const {
+    for (int j = 0; j < n_; ++j) {
+      if (std::abs(axes_[j].direction.norm() - 1.0) > tolerance_) {
+        return fmt::format("{}: direction is not a unit vector", closure_.name(j));
+      }
     }
+    return {};
   }
-  // Direction classes: every member parallel to the first joint of its class.
-  const int nodes = closure.DirectionNodeCount();
-  std::vector<int> first_joint(nodes, -1);
-  for (int j = 0; j < n; ++j) {
-    int& first = first_joint[closure.DirectionClass(j)];
-    if (first < 0) {
-      first = j;
-    } else if (axes[j].direction.cross(axes[first].direction).norm() > tolerance) {
-      return fmt::format("{} and {} are not parallel", closure.name(first), closure.name(j));
+
+  // Every member parallel to the first joint of its class, which gives the
+  // class its vector.
+  std::string Directions() {
+    std::vector<int> first_joint(nodes_, -1);
+    for (int j = 0; j < n_; ++j) {
+      int& first = first_joint[closure_.DirectionClass(j)];
+      if (first < 0) {
+        first = j;
+      } else if (axes_[j].direction.cross(axes_[first].direction).norm() > tolerance_) {
+        return fmt::format("{} and {} are not parallel", closure_.name(first), closure_.name(j));
+      }
     }
+    for (int c = 0; c < nodes_; ++c) {
+      if (first_joint[c] < 0) continue;
+      class_vector_[c] = axes_[first_joint[c]].direction;
+      class_known_[c] = 1;
+      class_source_[c] = first_joint[c];
+    }
+    return {};
   }
-  // Coplanar classes, and the direction each class of nodes stands for.
-  std::vector<Eigen::Vector3d> class_vector(nodes, Eigen::Vector3d::Zero());
-  std::vector<char> class_known(nodes, 0);
+
+  std::string Planes() {
+    for (int p = 0; p < n_; ++p) {
+      if (planes_[p].empty()) continue;
+      const PlaneFit fit = FitPlane(closure_, axes_, planes_[p]);
+      if (fit.residual > tolerance_) {
+        return fmt::format("{} do not lie in one plane", NameList(closure_, planes_[p]));
+      }
+      if (!fit.normal_fixed) continue;
+      const int c = closure_.DirectionOfNode(closure_.PlaneNormalNode(p));
+      if (class_known_[c]) {
+        if (fit.normal.cross(class_vector_[c]).norm() > tolerance_) {
+          return fmt::format("the normal of the plane of {} is not parallel to {}",
+                             NameList(closure_, planes_[p]), ClassName(c));
+        }
+      } else {
+        class_vector_[c] = fit.normal;
+        class_known_[c] = 1;
+        class_source_[c] = -1 - p;
+      }
+    }
+    return {};
+  }
+
+  std::string Pairs() const {
+    for (const auto& [a, b] : closure_.PerpendicularPairs()) {
+      if (!class_known_[a] || !class_known_[b]) continue;
+      if (std::abs(class_vector_[a].dot(class_vector_[b])) > tolerance_) {
+        return fmt::format("{} and {} are not perpendicular", ClassName(a), ClassName(b));
+      }
+    }
+    for (const auto& [a, b] : closure_.NotParallelPairs()) {
+      if (!class_known_[a] || !class_known_[b]) continue;
+      if (class_vector_[a].cross(class_vector_[b]).norm() <= tolerance_) {
+        return fmt::format("{} and {} are parallel, the arrangement requires them not to be",
+                           ClassName(a), ClassName(b));
+      }
+    }
+    return {};
+  }
+
+  std::string Lines() const {
+    std::vector<int> first_on_line(n_, -1);
+    for (int j = 0; j < n_; ++j) {
+      if (closure_.type(j) != JointType::kRevolute) continue;
+      int& first = first_on_line[closure_.LineClass(j)];
+      if (first < 0) {
+        first = j;
+      } else if (PointLineDistance(axes_[j].point, axes_[first]) > tolerance_) {
+        return fmt::format("{} and {} are not coaxial", closure_.name(first), closure_.name(j));
+      }
+    }
+    return {};
+  }
+
+  std::string Points() const {
+    const auto points = PointMembers(closure_);
+    for (int c = 0; c < n_; ++c) {
+      if (points[c].size() < 2) continue;
+      // Least-squares point nearest to every member line.
+      Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+      for (int j : points[c]) {
+        const Eigen::Matrix3d projector =
+            Eigen::Matrix3d::Identity() - axes_[j].direction * axes_[j].direction.transpose();
+        normal_matrix += projector;
+        rhs += projector * axes_[j].point;
+      }
+      Eigen::JacobiSVD<Eigen::Matrix3d> svd(normal_matrix,
+                                            Eigen::ComputeFullU | Eigen::ComputeFullV);
+      svd.setThreshold(1e-9);
+      const Eigen::Vector3d x = svd.solve(rhs);
+      for (int j : points[c]) {
+        if (PointLineDistance(x, axes_[j]) > tolerance_) {
+          return fmt::format("{} do not pass through one point", NameList(closure_, points[c]));
+        }
+      }
+    }
+    return {};
+  }
+
+ private:
   // What a class's vector was taken from, named only for a message: a joint
   // (>= 0) or the normal of plane class p (-1 - p).
-  std::vector<int> class_source(nodes, 0);
-  const auto planes = PlaneMembers(closure);
-  auto class_name = [&](int c) {
-    const int source = class_source[c];
-    if (source >= 0) return closure.name(source);
-    return fmt::format("the normal of the plane of {}", NameList(closure, planes[-1 - source]));
-  };
-  for (int c = 0; c < nodes; ++c) {
-    if (first_joint[c] < 0) continue;
-    class_vector[c] = axes[first_joint[c]].direction;
-    class_known[c] = 1;
-    class_source[c] = first_joint[c];
+  std::string ClassName(int c) const {
+    const int source = class_source_[c];
+    if (source >= 0) return closure_.name(source);
+    return fmt::format("the normal of the plane of {}", NameList(closure_, planes_[-1 - source]));
   }
-  for (int p = 0; p < n; ++p) {
-    if (planes[p].empty()) continue;
-    const PlaneFit fit = FitPlane(closure, axes, planes[p]);
-    if (fit.residual > tolerance) {
-      return fmt::format("{} do not lie in one plane", NameList(closure, planes[p]));
-    }
-    if (!fit.normal_fixed) continue;
-    const int c = closure.DirectionOfNode(closure.PlaneNormalNode(p));
-    if (class_known[c]) {
-      if (fit.normal.cross(class_vector[c]).norm() > tolerance) {
-        return fmt::format("the normal of the plane of {} is not parallel to {}",
-                           NameList(closure, planes[p]), class_name(c));
-      }
-    } else {
-      class_vector[c] = fit.normal;
-      class_known[c] = 1;
-      class_source[c] = -1 - p;
-    }
-  }
-  for (const auto& [a, b] : closure.PerpendicularPairs()) {
-    if (!class_known[a] || !class_known[b]) continue;
-    if (std::abs(class_vector[a].dot(class_vector[b])) > tolerance) {
-      return fmt::format("{} and {} are not perpendicular", class_name(a), class_name(b));
-    }
-  }
-  for (const auto& [a, b] : closure.NotParallelPairs()) {
-    if (!class_known[a] || !class_known[b]) continue;
-    if (class_vector[a].cross(class_vector[b]).norm() <= tolerance) {
-      return fmt::format("{} and {} are parallel, the arrangement requires them not to be",
-                         class_name(a), class_name(b));
-    }
-  }
-  // Lines: coaxial classes, common points.
-  std::vector<int> first_on_line(n, -1);
-  for (int j = 0; j < n; ++j) {
-    if (closure.type(j) != JointType::kRevolute) continue;
-    int& first = first_on_line[closure.LineClass(j)];
-    if (first < 0) {
-      first = j;
-    } else if (PointLineDistance(axes[j].point, axes[first]) > tolerance) {
-      return fmt::format("{} and {} are not coaxial", closure.name(first), closure.name(j));
-    }
-  }
-  const auto points = PointMembers(closure);
-  for (int c = 0; c < n; ++c) {
-    if (points[c].size() < 2) continue;
-    // Least-squares point nearest to every member line.
-    Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    for (int j : points[c]) {
-      const Eigen::Matrix3d projector =
-          Eigen::Matrix3d::Identity() - axes[j].direction * axes[j].direction.transpose();
-      normal_matrix += projector;
-      rhs += projector * axes[j].point;
-    }
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(normal_matrix, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    svd.setThreshold(1e-9);
-    const Eigen::Vector3d x = svd.solve(rhs);
-    for (int j : points[c]) {
-      if (PointLineDistance(x, axes[j]) > tolerance) {
-        return fmt::format("{} do not pass through one point", NameList(closure, points[c]));
-      }
-    }
-  }
-  return {};
+
+  const Closure& closure_;
+  const std::vector<Axis>& axes_;
+  const double tolerance_;
+  const int n_;
+  const int nodes_;
+  // The direction each class of nodes stands for, once known.
+  std::vector<Eigen::Vector3d> class_vector_;
+  std::vector<char> class_known_;
+  std::vector<int> class_source_;
+  const std::vector<std::vector<int>> planes_;
+};
+
+}  // namespace
+
+std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>& axes,
+                                 double tolerance) {
+  POCSYNTH_CHECK(static_cast<int>(axes.size()) == closure.size());
+  // In order, each only after the ones before it passed (the planes and the
+  // pairs read the class vectors that the earlier checks found).
+  RelationCheck check(closure, axes, tolerance);
+  std::string broken = check.Units();
+  if (broken.empty()) broken = check.Directions();
+  if (broken.empty()) broken = check.Planes();
+  if (broken.empty()) broken = check.Pairs();
+  if (broken.empty()) broken = check.Lines();
+  if (broken.empty()) broken = check.Points();
+  return broken;
 }
 
 std::string FindUnimpliedRelation(const Closure& closure, const Realisation& realisation) {

@@ -102,13 +102,13 @@ std::vector<SubChain> RecogniseSubChains(const Closure& closure, int offset, int
   return chains;
 }
 
-LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vector<Axis>& axes) {
-  LegPoc poc;
-  poc.subchains = RecogniseSubChains(closure, offset, f);
+namespace {
+
+// Steps ②-③: the supplemented matrices of the sub-chains, OR-ed (eq. 13)
+// into poc.initial. Returns the number of translation contributors.
+int InitialMatrix(const Closure& closure, int offset, int f, LegPoc& poc) {
   poc.initial.t.assign(f, 0);
   poc.initial.r.assign(f, 0);
-
-  // Steps ②-③: the supplemented matrices of the sub-chains, OR-ed (eq. 13).
   int t_contributors = 0;
   for (const auto& chain : poc.subchains) {
     if (chain.kind == SubChainKind::kG2 || chain.kind == SubChainKind::kG3) {
@@ -128,9 +128,14 @@ LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vecto
       }
     }
   }
+  return t_contributors;
+}
 
-  // Step ④ on the matrix: a rotation column whose axis direction is already
-  // spanned turns into a translation column (rule ④a generalised).
+// Step ④ on the matrix: a rotation column whose axis direction is already
+// spanned turns into a translation column (rule ④a generalised); then the
+// full rows collapse.
+void ReducedMatrix(int offset, int f, const std::vector<Axis>& axes, int t_contributors,
+                   LegPoc& poc) {
   poc.matrix = poc.initial;
   std::vector<Eigen::Vector3d> spanned;
   for (int k = 0; k < f; ++k) {
@@ -151,11 +156,14 @@ LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vecto
   }
   CollapseFullRow(poc.matrix.t, t_contributors);
   CollapseFullRow(poc.matrix.r, r_contributors);
+}
 
-  // The POC set with directions, joint by joint in base-to-platform order:
-  // every revolute joint either adds a rotation direction or, by rule ④,
-  // the translation left when its rotation is written through the earlier
-  // ones; every prismatic joint adds its translation.
+// The POC set with directions, joint by joint in base-to-platform order:
+// every revolute joint either adds a rotation direction or, by rule ④, the
+// translation left when its rotation is written through the earlier ones;
+// every prismatic joint adds its translation.
+void PocSet(const Closure& closure, int offset, int f, const std::vector<Axis>& axes,
+            LegPoc& poc) {
   std::vector<int> independent;  // joints that add a rotation
   // At most three independent rotation directions: fixed capacity.
   using Directions = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3>;
@@ -168,7 +176,7 @@ LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vecto
       continue;
     }
     if (rotation_directions.cols() < 3) {
-      Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3> with(3, rotation_directions.cols() + 1);
+      Directions with(3, rotation_directions.cols() + 1);
       with << rotation_directions, axis.direction;
       if (Subspace3::SpanOfColumns(with).dim() > rotation_directions.cols()) {
         rotation_directions = with;
@@ -197,8 +205,18 @@ LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vecto
     elements.col(column++) << axis.direction, axis.point.cross(axis.direction);
   }
   poc.space = TwistSpace::Span(elements);
-  poc.degenerate = poc.space.dim() < f;
   POCSYNTH_CHECK(poc.xi_r() == static_cast<int>(independent.size()));
+}
+
+}  // namespace
+
+LegPoc ComputeLegPoc(const Closure& closure, int offset, int f, const std::vector<Axis>& axes) {
+  LegPoc poc;
+  poc.subchains = RecogniseSubChains(closure, offset, f);
+  const int t_contributors = InitialMatrix(closure, offset, f, poc);
+  ReducedMatrix(offset, f, axes, t_contributors, poc);
+  PocSet(closure, offset, f, axes, poc);
+  poc.degenerate = poc.space.dim() < f;
   return poc;
 }
 

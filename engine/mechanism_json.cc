@@ -211,14 +211,16 @@ MechanismSpec SpecFromTexts(const std::vector<std::string>& legs, const std::str
   return spec;
 }
 
-MechanismSpec ParseMechanismJson(const std::string& text, const std::string& source) {
+namespace {
+
+// The document, or the parser's complaint at our own line:column.
+Json ParseDocument(const std::string& text, const std::string& source) {
   if (const auto problem = FindJsonLimitProblem(text)) {
     throw InvalidMechanism(fmt::format("{}:{}: {}", source, LineColumn(text, problem->byte),
                                        problem->detail));
   }
-  Json doc;
   try {
-    doc = Json::parse(text);
+    return Json::parse(text);
   } catch (const Json::parse_error& e) {
     std::string what = e.what();
     // nlohmann's message: "[json.exception.parse_error.101] parse error at
@@ -236,6 +238,59 @@ MechanismSpec ParseMechanismJson(const std::string& text, const std::string& sou
     // Any other parser failure the limit scan did not foresee: still bad input.
     throw InvalidMechanism(fmt::format("{}: malformed JSON: {}", source, e.what()));
   }
+}
+
+// A leg entry's 'count': an integer 1..kMaxLegs, 1 when absent.
+int LegCount(const Json& leg, const std::string& entry) {
+  if (!leg.contains("count")) return 1;
+  const Json& value = leg["count"];
+  const bool in_range =
+      value.is_number_unsigned()
+          ? value.get<std::uint64_t>() >= 1 && value.get<std::uint64_t>() <= kMaxLegs
+          : value.is_number_integer() && value.get<long long>() >= 1 &&
+                value.get<long long>() <= kMaxLegs;
+  if (!in_range) {
+    throw InvalidMechanism(fmt::format("{}: 'count' must be an integer 1..{}", entry, kMaxLegs));
+  }
+  return static_cast<int>(value.get<long long>());
+}
+
+// One entry of 'legs', appended 'count' times to spec.legs.
+void ReadLegEntry(const Json& leg, const std::string& entry, MechanismSpec& spec) {
+  if (!leg.is_object()) throw InvalidMechanism(fmt::format("{}: must be an object", entry));
+  for (const auto& [key, value] : leg.items()) {
+    if (key != "chain" && key != "matrix" && key != "count") {
+      throw InvalidMechanism(
+          fmt::format("{}: unknown key '{}' (chain, matrix, count)", entry, key));
+    }
+  }
+  const int count = LegCount(leg, entry);
+  const bool has_chain = leg.contains("chain");
+  if (has_chain == leg.contains("matrix")) {
+    throw InvalidMechanism(fmt::format("{}: give exactly one of 'chain' and 'matrix'", entry));
+  }
+  for (int c = 0; c < count; ++c) {
+    const int number = static_cast<int>(spec.legs.size()) + 1;
+    if (number > kMaxLegs) {
+      throw InvalidMechanism(
+          fmt::format("{}: more than {} legs after expanding 'count'", entry, kMaxLegs));
+    }
+    const std::string label = fmt::format("leg {}", number);
+    if (has_chain) {
+      if (!leg["chain"].is_string()) {
+        throw InvalidMechanism(fmt::format("{}: 'chain' must be a string", entry));
+      }
+      spec.legs.push_back(ParseChain(leg["chain"].get<std::string>(), label));
+    } else {
+      spec.legs.push_back(LegFromMatrix(ReadIntMatrix(leg["matrix"], label), label));
+    }
+  }
+}
+
+}  // namespace
+
+MechanismSpec ParseMechanismJson(const std::string& text, const std::string& source) {
+  const Json doc = ParseDocument(text, source);
   if (!doc.is_object()) {
     throw InvalidMechanism(fmt::format("{}: the file must hold one JSON object", source));
   }
@@ -257,47 +312,7 @@ MechanismSpec ParseMechanismJson(const std::string& text, const std::string& sou
   }
   const Json& legs = doc["legs"];
   for (std::size_t i = 0; i < legs.size(); ++i) {
-    const Json& leg = legs[i];
-    const std::string entry = fmt::format("{}: legs[{}]", source, i);
-    if (!leg.is_object()) throw InvalidMechanism(fmt::format("{}: must be an object", entry));
-    for (const auto& [key, value] : leg.items()) {
-      if (key != "chain" && key != "matrix" && key != "count") {
-        throw InvalidMechanism(
-            fmt::format("{}: unknown key '{}' (chain, matrix, count)", entry, key));
-      }
-    }
-    int count = 1;
-    if (leg.contains("count")) {
-      const Json& value = leg["count"];
-      const bool in_range = value.is_number_unsigned()
-                                ? value.get<std::uint64_t>() >= 1 && value.get<std::uint64_t>() <= 6
-                                : value.is_number_integer() && value.get<long long>() >= 1 &&
-                                      value.get<long long>() <= 6;
-      if (!in_range) {
-        throw InvalidMechanism(fmt::format("{}: 'count' must be an integer 1..6", entry));
-      }
-      count = static_cast<int>(value.get<long long>());
-    }
-    const bool has_chain = leg.contains("chain");
-    const bool has_matrix = leg.contains("matrix");
-    if (has_chain == has_matrix) {
-      throw InvalidMechanism(fmt::format("{}: give exactly one of 'chain' and 'matrix'", entry));
-    }
-    for (int c = 0; c < count; ++c) {
-      const int number = static_cast<int>(spec.legs.size()) + 1;
-      if (number > 6) {
-        throw InvalidMechanism(fmt::format("{}: more than 6 legs after expanding 'count'", entry));
-      }
-      const std::string label = fmt::format("leg {}", number);
-      if (has_chain) {
-        if (!leg["chain"].is_string()) {
-          throw InvalidMechanism(fmt::format("{}: 'chain' must be a string", entry));
-        }
-        spec.legs.push_back(ParseChain(leg["chain"].get<std::string>(), label));
-      } else {
-        spec.legs.push_back(LegFromMatrix(ReadIntMatrix(leg["matrix"], label), label));
-      }
-    }
+    ReadLegEntry(legs[i], fmt::format("{}: legs[{}]", source, i), spec);
   }
   if (doc.contains("base")) spec.base = ReadArrangement(doc["base"], "base");
   if (doc.contains("platform")) spec.platform = ReadArrangement(doc["platform"], "platform");

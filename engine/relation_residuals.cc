@@ -35,133 +35,170 @@ int RelationResiduals::RowsOf(Kind kind) {
   return kind == Kind::kParallel || kind == Kind::kCoaxial ? 3 : 1;
 }
 
+namespace {
+
+// The joints j in 0..n-1 with in_class(j), in index order.
+template <typename InClass>
+std::vector<int> Members(int n, InClass&& in_class) {
+  std::vector<int> out;
+  for (int j = 0; j < n; ++j) {
+    if (in_class(j)) out.push_back(j);
+  }
+  return out;
+}
+
+// First time a class is met (class ids are joint or node indices); flags,
+// not sets: this runs on every mobile candidate of an enumeration.
+bool FirstTime(std::vector<char>& done, int id) {
+  if (done[id]) return false;
+  done[id] = 1;
+  return true;
+}
+
+}  // namespace
+
 RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(mechanism) {
-  const Closure& closure = mechanism.closure();
-  const int n = closure.size();
+  const int n = mechanism.closure().size();
   leg_of_.resize(n);
   position_.resize(n);
-  std::vector<char> last(n, 0);
+  last_.assign(n, 0);
   for (int leg = 0; leg < mechanism.leg_count(); ++leg) {
     const int f = mechanism.joint_count(leg);
     for (int i = 0; i < f; ++i) {
       const int g = mechanism.Global(leg, i);
       leg_of_[g] = leg;
       position_[g] = i;
-      last[g] = i == f - 1;
+      last_[g] = i == f - 1;
     }
   }
-  // Axes on one body keep their relation: neighbours in a leg share a link,
-  // the first joints sit on the base, the last ones on the platform (once
-  // the loops close, which the closure equations ask).
-  auto together = [&](int a, int b) {
-    if (leg_of_[a] == leg_of_[b]) return std::abs(position_[a] - position_[b]) <= 1;
-    return (position_[a] == 0 && position_[b] == 0) || (last[a] && last[b]);
-  };
-  auto add = [&](Kind kind, int a, int b, int c = -1, int d = -1) {
-    equations_.push_back({kind, a, b, c, d});
-    rows_ += RowsOf(kind);
-  };
-  auto members = [&](auto&& in_class) {
-    std::vector<int> out;
-    for (int j = 0; j < n; ++j) {
-      if (in_class(j)) out.push_back(j);
-    }
-    return out;
-  };
-  auto revolute = [&](int j) { return closure.type(j) == JointType::kRevolute; };
-  // Parallel and coaxial: every member against the class's first one.
-  // First time a class is met (class ids are joint or node indices); flags,
-  // not sets: this runs on every mobile candidate of an enumeration.
+  AddDirectionAndLineEquations();
+  AddPerpendicularEquations();
+  AddPointEquations();
+  AddPlaneEquations();
+}
+
+// Axes on one body keep their relation: neighbours in a leg share a link,
+// the first joints sit on the base, the last ones on the platform (once the
+// loops close, which the closure equations ask).
+bool RelationResiduals::Together(int a, int b) const {
+  if (leg_of_[a] == leg_of_[b]) return std::abs(position_[a] - position_[b]) <= 1;
+  return (position_[a] == 0 && position_[b] == 0) || (last_[a] && last_[b]);
+}
+
+bool RelationResiduals::Revolute(int j) const {
+  return mechanism_.closure().type(j) == JointType::kRevolute;
+}
+
+void RelationResiduals::Add(Kind kind, int a, int b, int c, int d) {
+  equations_.push_back({kind, a, b, c, d});
+  rows_ += RowsOf(kind);
+}
+
+// Parallel and coaxial: every member against the class's first one.
+void RelationResiduals::AddDirectionAndLineEquations() {
+  const Closure& closure = mechanism_.closure();
+  const int n = closure.size();
   std::vector<char> done_direction(closure.DirectionNodeCount(), 0);
   std::vector<char> done_line(n, 0);
-  auto first_time = [](std::vector<char>& done, int id) {
-    if (done[id]) return false;
-    done[id] = 1;
-    return true;
-  };
   for (int g = 0; g < n; ++g) {
     const int direction = closure.DirectionClass(g);
-    if (first_time(done_direction, direction)) {
-      const auto same = members([&](int j) { return closure.DirectionClass(j) == direction; });
+    if (FirstTime(done_direction, direction)) {
+      const auto same = Members(n, [&](int j) { return closure.DirectionClass(j) == direction; });
       for (std::size_t m = 1; m < same.size(); ++m) {
-        if (!together(same[0], same[m])) add(Kind::kParallel, same[0], same[m]);
+        if (!Together(same[0], same[m])) Add(Kind::kParallel, same[0], same[m]);
       }
     }
-    if (!revolute(g)) continue;
+    if (!Revolute(g)) continue;
     const int line = closure.LineClass(g);
-    if (first_time(done_line, line)) {
-      const auto same = members([&](int j) { return revolute(j) && closure.LineClass(j) == line; });
+    if (FirstTime(done_line, line)) {
+      const auto same =
+          Members(n, [&](int j) { return Revolute(j) && closure.LineClass(j) == line; });
       for (std::size_t m = 1; m < same.size(); ++m) {
-        if (!together(same[0], same[m])) add(Kind::kCoaxial, same[0], same[m]);
+        if (!Together(same[0], same[m])) Add(Kind::kCoaxial, same[0], same[m]);
       }
     }
   }
-  // Perpendicular classes: one equation per pair of classes with joints,
-  // none where two joints on one body carry it (the parallel equations pass
-  // it on). A plane normal without a joint is carried by the plane's.
+}
+
+// Perpendicular classes: one equation per pair of classes with joints, none
+// where two joints on one body carry it (the parallel equations pass it on).
+// A plane normal without a joint is carried by the plane's.
+void RelationResiduals::AddPerpendicularEquations() {
+  const Closure& closure = mechanism_.closure();
+  const int n = closure.size();
   for (const auto& classes : closure.PerpendicularPairs()) {
     // Named copies: a lambda may not capture a structured binding (clang 14).
     const int class_a = classes.first;
     const int class_b = classes.second;
-    const auto in_a = members([&](int j) { return closure.DirectionClass(j) == class_a; });
-    const auto in_b = members([&](int j) { return closure.DirectionClass(j) == class_b; });
+    const auto in_a = Members(n, [&](int j) { return closure.DirectionClass(j) == class_a; });
+    const auto in_b = Members(n, [&](int j) { return closure.DirectionClass(j) == class_b; });
     if (in_a.empty() || in_b.empty()) continue;
     bool carried = false;
     for (int a : in_a) {
-      for (int b : in_b) carried = carried || together(a, b);
+      for (int b : in_b) carried = carried || Together(a, b);
     }
-    if (!carried) add(Kind::kPerpendicular, in_a[0], in_b[0]);
+    if (!carried) Add(Kind::kPerpendicular, in_a[0], in_b[0]);
   }
-  // Common point: every pair of lines meets (not parallel ones: parallel
-  // lines through one point are coaxial, a line class).
+}
+
+// Common point: every pair of lines meets (not parallel ones: parallel lines
+// through one point are coaxial, a line class).
+void RelationResiduals::AddPointEquations() {
+  const Closure& closure = mechanism_.closure();
+  const int n = closure.size();
   std::vector<char> done_point(n, 0);
-  std::vector<char> done_plane(n, 0);
   for (int g = 0; g < n; ++g) {
     const int point = closure.PointClass(g);
-    if (point < 0 || !first_time(done_point, point)) continue;
-    const auto lines = members([&](int j) { return closure.PointClass(j) == point; });
+    if (point < 0 || !FirstTime(done_point, point)) continue;
+    const auto lines = Members(n, [&](int j) { return closure.PointClass(j) == point; });
     for (std::size_t x = 0; x < lines.size(); ++x) {
       for (std::size_t y = x + 1; y < lines.size(); ++y) {
         const int a = lines[x];
         const int b = lines[y];
-        if (!together(a, b) && !closure.Parallel(a, b)) add(Kind::kMeet, a, b);
+        if (!Together(a, b) && !closure.Parallel(a, b)) Add(Kind::kMeet, a, b);
       }
     }
   }
-  // Coplanar: the plane of two non-parallel members (two on one body where
-  // there are such), through a line of the class; every other member's
-  // direction lies in it, and every other line passes through it.
+}
+
+// Coplanar: the plane of two non-parallel members (two on one body where
+// there are such), through a line of the class; every other member's
+// direction lies in it, and every other line passes through it.
+void RelationResiduals::AddPlaneEquations() {
+  const Closure& closure = mechanism_.closure();
+  const int n = closure.size();
+  std::vector<char> done_plane(n, 0);
   for (int g = 0; g < n; ++g) {
     const int plane = closure.PlaneClass(g);
-    if (plane < 0 || !first_time(done_plane, plane)) continue;
-    const auto in_plane = members([&](int j) { return closure.PlaneClass(j) == plane; });
+    if (plane < 0 || !FirstTime(done_plane, plane)) continue;
+    const auto in_plane = Members(n, [&](int j) { return closure.PlaneClass(j) == plane; });
     int a = -1;
     int b = -1;
-    for (std::size_t x = 0; x < in_plane.size() && (b < 0 || !together(a, b)); ++x) {
+    for (std::size_t x = 0; x < in_plane.size() && (b < 0 || !Together(a, b)); ++x) {
       for (std::size_t y = x + 1; y < in_plane.size(); ++y) {
         const int u = in_plane[x];
         const int v = in_plane[y];
         if (closure.Parallel(u, v)) continue;
-        if (b < 0 || together(u, v)) {
+        if (b < 0 || Together(u, v)) {
           a = u;
           b = v;
         }
-        if (together(a, b)) break;
+        if (Together(a, b)) break;
       }
     }
     if (b < 0) continue;  // one direction only: nothing to keep
-    int anchor = revolute(a) ? a : (revolute(b) ? b : -1);
+    int anchor = Revolute(a) ? a : (Revolute(b) ? b : -1);
     for (int j : in_plane) {
-      if (anchor < 0 && revolute(j)) anchor = j;
+      if (anchor < 0 && Revolute(j)) anchor = j;
     }
-    if (revolute(a) && revolute(b) && !together(a, b)) add(Kind::kMeet, a, b);
+    if (Revolute(a) && Revolute(b) && !Together(a, b)) Add(Kind::kMeet, a, b);
     for (int c : in_plane) {
-      if (c == a || c == b || (together(a, c) && together(b, c))) continue;
+      if (c == a || c == b || (Together(a, c) && Together(b, c))) continue;
       if (!closure.Parallel(c, a) && !closure.Parallel(c, b)) {
-        add(Kind::kDirectionInPlane, a, b, c);
+        Add(Kind::kDirectionInPlane, a, b, c);
       }
-      if (revolute(c) && c != anchor && !together(anchor, c)) {
-        add(Kind::kPointInPlane, a, b, c, anchor);
+      if (Revolute(c) && c != anchor && !Together(anchor, c)) {
+        Add(Kind::kPointInPlane, a, b, c, anchor);
       }
     }
   }

@@ -64,12 +64,23 @@ class RelationResiduals {
     int d;
   };
   static int RowsOf(Kind kind);
+  // The constructor's equations, by relation kind.
+  void AddDirectionAndLineEquations();
+  void AddPerpendicularEquations();
+  void AddPointEquations();
+  void AddPlaneEquations();
+  void Add(Kind kind, int a, int b, int c = -1, int d = -1);
+  // Axes on one body keep their relation (no equation needed).
+  bool Together(int a, int b) const;
+  bool Revolute(int j) const;
 
   const Mechanism& mechanism_;
   std::vector<Equation> equations_;
-  // Leg and position in the leg of each global joint.
+  // Leg and position in the leg of each global joint, and whether it is its
+  // leg's last.
   std::vector<int> leg_of_;
   std::vector<int> position_;
+  std::vector<char> last_;
   int rows_ = 0;
 };
 

@@ -165,98 +165,146 @@ PoseAnalysis AnalysePose(const std::vector<LegMatrix>& legs, bool with_loops,
 
 // ---------------------------------------------------------------- walk
 
-// Walks from the reference pose; fills full_cycle, poses_walked, detail and
-// possibly status.
-void Walk(const Mechanism& mechanism, const LoopKinematics& legs,
-          const PoseAnalysis& reference, const NumericOptions& options, NumericResult& result) {
-  std::mt19937_64 rng(DeriveSeed(options.seed, 0x3a1c));
-  std::normal_distribution<double> normal;
-  JointVector q = JointVector::Zero(legs.total());
-  KernelMatrix kernel = reference.kernel;
-  ResidualBasis left_null = reference.left_null;
-  std::vector<LegMatrix> twists = legs.home();
-  LoopState kinematics;
-  auto not_full_cycle = [&result](int pose, const std::string& why) {
-    result.full_cycle = false;
-    result.detail = fmt::format("walk pose {}: {}", pose, why);
-  };
-  for (int pose = 1; pose <= options.walk_poses; ++pose) {
+// The walk from the reference pose along random closure-kernel directions,
+// one pose at a time; fills full_cycle, poses_walked, detail and possibly
+// status of the result.
+class Walker {
+ public:
+  Walker(const Mechanism& mechanism, const LoopKinematics& legs, const PoseAnalysis& reference,
+         const NumericOptions& options)
+      : mechanism_(mechanism),
+        legs_(legs),
+        reference_(reference),
+        options_(options),
+        rng_(DeriveSeed(options.seed, 0x3a1c)),
+        q_(JointVector::Zero(legs.total())),
+        kernel_(reference.kernel),
+        left_null_(reference.left_null),
+        twists_(legs.home()) {}
+
+  /// One more pose, at up to kStepRetries halvings of the step; false when
+  /// the walk ends at it (the result says why).
+  bool NextPose(int pose, NumericResult& result) {
+    failure_.clear();
     bool stepped = false;
-    PoseAnalysis here;
-    JointVector trial;
-    std::string failure;
-    double step = options.walk_step;
+    double step = options_.walk_step;
     for (int retry = 0; retry < kStepRetries && !stepped; ++retry, step *= 0.5) {
-      JointVector coefficients(kernel.cols());
-      for (int i = 0; i < coefficients.size(); ++i) coefficients(i) = normal(rng);
-      JointVector direction = kernel * coefficients;
-      direction.normalize();
-      // A random kernel direction is blocked at second order exactly when the
-      // directions of finite motion do not fill the kernel: part of the
-      // mobility is instantaneous, here and along any finite motion that
-      // stays in the same singular set (the DOF comparison cannot see that).
-      if (SecondOrderResidual(twists, left_null, direction) > kSecondOrderTolerance) {
-        not_full_cycle(pose,
-                       "a closure-kernel direction is blocked at second order (part of the "
-                       "mobility is instantaneous)");
-        return;
-      }
-      direction *= step / direction.cwiseAbs().maxCoeff();
-      trial = q + direction;
-      if (!legs.Project(trial, kinematics, kWalkNewtonIterations)) {
-        failure = "Newton projection onto the loop closure did not converge";
-        continue;
-      }
-      // On a finite motion the Newton correction is of second order in the
-      // step. A large one means the path bends sharply in joint space, or the
-      // projection jumped to another branch of the closure (design.md lesson
-      // (a)): a smaller step is tried. Pulled back to where it started at
-      // every step size, the kernel direction has no finite motion behind it.
-      if ((trial - q).norm() < kMaxCorrection * direction.norm()) {
-        failure = kNoFiniteMotion;
-        continue;
-      }
-      if ((trial - q - direction).norm() > kMaxCorrection * direction.norm()) {
-        failure = "the projection onto the loop closure strays from the kernel direction at "
-                  "every step size";
-        continue;
-      }
-      // design.md lesson (a): a relation may be lost, by the motion itself or
-      // because the walk left the declared operation mode.
-      const std::string broken = FindViolatedRelation(
-          mechanism.closure(), legs.MovedAxes(kinematics), kWalkRelationTolerance);
-      if (!broken.empty()) {
-        not_full_cycle(pose, fmt::format("{} after the motion (a declared relation is not kept, "
-                                         "or the walk left the declared operation mode)",
-                                         broken));
-        result.poses_walked = pose;
-        return;
-      }
-      here = AnalysePose(kinematics.twists, /*with_loops=*/false, options);
-      if (!here.clear) {
-        failure = here.ambiguous;
-        continue;
-      }
-      stepped = true;
+      const Try outcome = TryStep(pose, step, result);
+      if (outcome == Try::kEnd) return false;
+      stepped = outcome == Try::kStepped;
     }
     if (!stepped) {
-      if (failure != kNoFiniteMotion) result.status = NumericStatus::kWalkFailed;
-      not_full_cycle(pose, failure);
-      return;
+      if (failure_ != kNoFiniteMotion) result.status = NumericStatus::kWalkFailed;
+      NotFullCycle(pose, failure_, result);
+      return false;
     }
-    q = trial;
-    kernel = here.kernel;
-    left_null = here.left_null;
-    twists = kinematics.twists;
+    q_ = trial_;
+    kernel_ = here_.kernel;
+    left_null_ = here_.left_null;
+    twists_ = kinematics_.twists;
     result.poses_walked = pose;
-    if (here.dof != reference.dof || here.t != reference.t || here.r != reference.r) {
-      not_full_cycle(pose, fmt::format("DOF {} {} at the reference pose, DOF {} {} after the "
-                                       "motion (the reference pose is singular or the mobility "
-                                       "is instantaneous)",
-                                       reference.dof, MotionLabel(reference.t, reference.r),
-                                       here.dof, MotionLabel(here.t, here.r)));
-      return;
+    if (here_.dof != reference_.dof || here_.t != reference_.t || here_.r != reference_.r) {
+      NotFullCycle(pose,
+                   fmt::format("DOF {} {} at the reference pose, DOF {} {} after the "
+                               "motion (the reference pose is singular or the mobility "
+                               "is instantaneous)",
+                               reference_.dof, MotionLabel(reference_.t, reference_.r), here_.dof,
+                               MotionLabel(here_.t, here_.r)),
+                   result);
+      return false;
     }
+    return true;
+  }
+
+ private:
+  enum class Try { kStepped, kRetry, kEnd };
+
+  static void NotFullCycle(int pose, const std::string& why, NumericResult& result) {
+    result.full_cycle = false;
+    result.detail = fmt::format("walk pose {}: {}", pose, why);
+  }
+
+  Try TryStep(int pose, double step, NumericResult& result) {
+    JointVector coefficients(kernel_.cols());
+    for (int i = 0; i < coefficients.size(); ++i) coefficients(i) = normal_(rng_);
+    JointVector direction = kernel_ * coefficients;
+    direction.normalize();
+    // A random kernel direction is blocked at second order exactly when the
+    // directions of finite motion do not fill the kernel: part of the
+    // mobility is instantaneous, here and along any finite motion that
+    // stays in the same singular set (the DOF comparison cannot see that).
+    if (SecondOrderResidual(twists_, left_null_, direction) > kSecondOrderTolerance) {
+      NotFullCycle(pose,
+                   "a closure-kernel direction is blocked at second order (part of the "
+                   "mobility is instantaneous)",
+                   result);
+      return Try::kEnd;
+    }
+    direction *= step / direction.cwiseAbs().maxCoeff();
+    trial_ = q_ + direction;
+    if (!legs_.Project(trial_, kinematics_, kWalkNewtonIterations)) {
+      failure_ = "Newton projection onto the loop closure did not converge";
+      return Try::kRetry;
+    }
+    // On a finite motion the Newton correction is of second order in the
+    // step. A large one means the path bends sharply in joint space, or the
+    // projection jumped to another branch of the closure (design.md lesson
+    // (a)): a smaller step is tried. Pulled back to where it started at
+    // every step size, the kernel direction has no finite motion behind it.
+    if ((trial_ - q_).norm() < kMaxCorrection * direction.norm()) {
+      failure_ = kNoFiniteMotion;
+      return Try::kRetry;
+    }
+    if ((trial_ - q_ - direction).norm() > kMaxCorrection * direction.norm()) {
+      failure_ =
+          "the projection onto the loop closure strays from the kernel direction at "
+          "every step size";
+      return Try::kRetry;
+    }
+    // design.md lesson (a): a relation may be lost, by the motion itself or
+    // because the walk left the declared operation mode.
+    const std::string broken = FindViolatedRelation(
+        mechanism_.closure(), legs_.MovedAxes(kinematics_), kWalkRelationTolerance);
+    if (!broken.empty()) {
+      NotFullCycle(pose,
+                   fmt::format("{} after the motion (a declared relation is not kept, "
+                               "or the walk left the declared operation mode)",
+                               broken),
+                   result);
+      result.poses_walked = pose;
+      return Try::kEnd;
+    }
+    here_ = AnalysePose(kinematics_.twists, /*with_loops=*/false, options_);
+    if (!here_.clear) {
+      failure_ = here_.ambiguous;
+      return Try::kRetry;
+    }
+    return Try::kStepped;
+  }
+
+  const Mechanism& mechanism_;
+  const LoopKinematics& legs_;
+  const PoseAnalysis& reference_;
+  const NumericOptions& options_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_;
+  // Where the walk stands.
+  JointVector q_;
+  KernelMatrix kernel_;
+  ResidualBasis left_null_;
+  std::vector<LegMatrix> twists_;
+  // The step being tried.
+  JointVector trial_;
+  LoopState kinematics_;
+  PoseAnalysis here_;
+  std::string failure_;
+};
+
+void Walk(const Mechanism& mechanism, const LoopKinematics& legs,
+          const PoseAnalysis& reference, const NumericOptions& options, NumericResult& result) {
+  Walker walker(mechanism, legs, reference, options);
+  for (int pose = 1; pose <= options.walk_poses; ++pose) {
+    if (!walker.NextPose(pose, result)) return;
   }
   result.full_cycle = true;
 }
