@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cctype>
+#include <optional>
 #include <vector>
 
 #include <fmt/format.h>
@@ -250,11 +251,8 @@ namespace {
 // assumption that coplanar axes are in general position (the full set forces
 // the parallelism that the subset lacks): then it does not give the code.
 bool GivesCode(const LegSpec& spec, int i, int j, Relation code) {
-  try {
-    return CloseLeg(spec).DisplayCode(i, j) == code;
-  } catch (const InvalidMechanism&) {
-    return false;
-  }
+  const std::optional<Closure> closed = TryCloseLeg(spec);
+  return closed && closed->DisplayCode(i, j) == code;
 }
 
 }  // namespace
@@ -287,17 +285,14 @@ std::string PrintChain(const Closure& leg, OperatorStyle style) {
     }
   }
   auto gives_all_codes = [&leg, f](const LegSpec& spec) {
-    try {
-      const Closure closed = CloseLeg(spec);
-      for (int i = 0; i < f; ++i) {
-        for (int j = i + 1; j < f; ++j) {
-          if (closed.DisplayCode(i, j) != leg.DisplayCode(i, j)) return false;
-        }
+    const std::optional<Closure> closed = TryCloseLeg(spec);
+    if (!closed) return false;  // a subset the generic-plane assumption rejects
+    for (int i = 0; i < f; ++i) {
+      for (int j = i + 1; j < f; ++j) {
+        if (closed->DisplayCode(i, j) != leg.DisplayCode(i, j)) return false;
       }
-      return true;
-    } catch (const InvalidMechanism&) {
-      return false;  // a subset the generic-plane assumption rejects
     }
+    return true;
   };
   // A coplanarity that a stronger code hides (2#4 shown as _|_) can decide
   // whether an axis joins another plane (an axis is in one plane class), so

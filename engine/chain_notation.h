@@ -21,7 +21,9 @@ std::string OperatorText(Relation relation, OperatorStyle style);
 
 /// Canonical chain of a closed leg: expanded joints, neighbour operators from
 /// the display codes, then the fewest `; i OP j` clauses (in pair order)
-/// whose closure gives back every display code.
+/// whose closure gives back every display code. Total: never throws (the
+/// relation subsets it tries are closed with TryCloseLeg), so it is the one
+/// canonical form, the leg generator's included.
 std::string PrintChain(const Closure& leg, OperatorStyle style = OperatorStyle::kAscii);
 
 /// The same chain with the letters a designer writes: `R*R*R` as S, then

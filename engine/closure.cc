@@ -162,10 +162,40 @@ std::string Closure::Describe(const Stated& stated) const {
   return "the axes of each coplanar class in general position within their plane";
 }
 
-void Closure::Contradiction(const std::string& where, const Stated& stated,
-                            const std::string& detail) const {
-  throw InvalidMechanism(fmt::format("{}: {} contradicts the other relations ({})", where,
-                                     Describe(stated), detail));
+std::string Closure::Message(const std::string& where, const Stated& stated,
+                             const Conflict& conflict) const {
+  switch (conflict.kind) {
+    case Conflict::Kind::kPointWithPrismatic:
+      return fmt::format("{}: common point with a prismatic joint has no meaning ({})", where,
+                         Describe(stated));
+    case Conflict::Kind::kSelfRelation:
+      return Contradicts(where, stated, "a joint cannot be related to itself");
+    case Conflict::Kind::kSelfPerpendicular:
+      return Contradicts(where, stated, "a direction would be perpendicular to itself");
+    case Conflict::Kind::kNotParallelLost:
+      return Contradicts(where, stated, fmt::format("{} and {} must not be parallel",
+                                                    name(conflict.x), name(conflict.y)));
+    case Conflict::Kind::kNone:
+      break;
+  }
+  return {};
+}
+
+std::string Closure::Contradicts(const std::string& where, const Stated& stated,
+                                 const std::string& detail) const {
+  return fmt::format("{}: {} contradicts the other relations ({})", where, Describe(stated),
+                     detail);
+}
+
+bool Closure::Report(const std::string& where, const Stated& stated, const Conflict& conflict,
+                     std::string* why) const {
+  if (!conflict) return true;
+  if (why != nullptr) *why = Message(where, stated, conflict);
+  return false;
+}
+
+void Closure::ThrowOn(bool ok, const std::string& why) {
+  if (!ok) throw InvalidMechanism(why);
 }
 
 bool Closure::UnionPoint(int a, int b) {
@@ -189,12 +219,11 @@ bool Closure::UnionPlane(int a, int b) {
   return changed;
 }
 
-bool Closure::Apply(int a, int b, Relation relation, const std::string& where,
-                    const Stated& stated) {
+bool Closure::Apply(int a, int b, Relation relation, Conflict* conflict) {
   POCSYNTH_CHECK(a >= 0 && a < size() && b >= 0 && b < size());
   if (a == b) {
-    if (relation == Relation::kArbitrary) return false;
-    Contradiction(where, stated, "a joint cannot be related to itself");
+    if (relation != Relation::kArbitrary) conflict->kind = Conflict::Kind::kSelfRelation;
+    return false;
   }
   const bool a_prismatic = types_[a] == JointType::kPrismatic;
   const bool b_prismatic = types_[b] == JointType::kPrismatic;
@@ -219,9 +248,8 @@ bool Closure::Apply(int a, int b, Relation relation, const std::string& where,
       return true;
     case Relation::kCommonPoint:
       if (a_prismatic || b_prismatic) {
-        throw InvalidMechanism(fmt::format(
-            "{}: common point with a prismatic joint has no meaning ({})", where,
-            Describe(stated)));
+        conflict->kind = Conflict::Kind::kPointWithPrismatic;
+        return false;
       }
       return UnionPoint(a, b);
     case Relation::kCoplanar:
@@ -230,30 +258,55 @@ bool Closure::Apply(int a, int b, Relation relation, const std::string& where,
   return false;
 }
 
+Closure::Conflict Closure::AddQuietly(int a, int b, Relation relation) {
+  Conflict conflict;
+  if (Apply(a, b, relation, &conflict)) return Saturate();
+  return conflict;
+}
+
+bool Closure::TryAdd(int a, int b, Relation relation, const std::string& where,
+                     std::string* why) {
+  return Report(where, {Stated::Kind::kRelation, relation, a, b}, AddQuietly(a, b, relation),
+                why);
+}
+
 void Closure::Add(int a, int b, Relation relation, const std::string& where) {
-  const Stated stated{Stated::Kind::kRelation, relation, a, b};
-  if (Apply(a, b, relation, where, stated)) Saturate(where, stated);
+  std::string why;
+  ThrowOn(TryAdd(a, b, relation, where, &why), why);
 }
 
 void Closure::AddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
                              const std::vector<std::pair<int, int>>& not_parallel,
                              const std::string& where) {
   const Stated stated{Stated::Kind::kArrangement, relation, 0, 0, &pairs};
+  std::string why;
   bool changed = false;
-  for (const auto& [a, b] : pairs) changed |= Apply(a, b, relation, where, stated);
+  for (const auto& [a, b] : pairs) {
+    Conflict conflict;
+    changed |= Apply(a, b, relation, &conflict);
+    ThrowOn(Report(where, stated, conflict, &why), why);
+  }
   for (const auto& pair : not_parallel) not_parallel_.push_back(pair);
-  if (changed || !not_parallel.empty()) Saturate(where, stated);
+  if (changed || !not_parallel.empty()) ThrowOn(Report(where, stated, Saturate(), &why), why);
 }
 
 void Closure::RequireNotParallel(int a, int b, const std::string& where) {
   not_parallel_.push_back({a, b});
-  Saturate(where, {Stated::Kind::kNotParallel, Relation::kArbitrary, a, b});
+  std::string why;
+  ThrowOn(Report(where, {Stated::Kind::kNotParallel, Relation::kArbitrary, a, b}, Saturate(),
+                 &why),
+          why);
+}
+
+bool Closure::TryFinalize(std::string* why) {
+  if (assume_generic_planes_) return true;
+  assume_generic_planes_ = true;
+  return Report("closure", {Stated::Kind::kGenericPlanes}, Saturate(), why);
 }
 
 void Closure::Finalize() {
-  if (assume_generic_planes_) return;
-  assume_generic_planes_ = true;
-  Saturate("closure", {Stated::Kind::kGenericPlanes});
+  std::string why;
+  ThrowOn(TryFinalize(&why), why);
 }
 
 void Closure::RebuildTables() {
@@ -360,12 +413,11 @@ bool Closure::PlaneMembersAreNormalToTheNormal() {
 
 // A class normal to itself is a contradiction (this also catches a fourth
 // mutually perpendicular direction, through the common normal).
-void Closure::CheckNoSelfPerpendicular(const std::string& where, const Stated& stated) const {
+bool Closure::SelfPerpendicular() const {
   for (const auto& [x, y] : perpendicular_) {
-    if (direction_.Same(x, y)) {
-      Contradiction(where, stated, "a direction would be perpendicular to itself");
-    }
+    if (direction_.Same(x, y)) return true;
   }
+  return false;
 }
 
 // Common normal: two classes normal to the same two non-parallel classes
@@ -415,13 +467,11 @@ bool Closure::CommonNormalsAreParallel() {
   return false;
 }
 
-void Closure::CheckNotParallelKept(const std::string& where, const Stated& stated) const {
+Closure::Conflict Closure::NotParallelLost() const {
   for (const auto& [x, y] : not_parallel_) {
-    if (direction_.Same(x, y)) {
-      Contradiction(where, stated,
-                    fmt::format("{} and {} must not be parallel", name(x), name(y)));
-    }
+    if (direction_.Same(x, y)) return {Conflict::Kind::kNotParallelLost, x, y};
   }
+  return {};
 }
 
 // The rules to a fixpoint. Class roots are read as of the start of a round:
@@ -429,7 +479,7 @@ void Closure::CheckNotParallelKept(const std::string& where, const Stated& state
 // (classes only grow), never hold falsely, and any union starts another
 // round; actions re-check for real. The common-normal rule, the costliest,
 // runs only in a round where the others changed nothing.
-void Closure::Saturate(const std::string& where, const Stated& stated) {
+Closure::Conflict Closure::Saturate() {
   const int n = size();
   const int nodes = direction_.size();
   scratch_direction_root_.resize(nodes);
@@ -449,10 +499,11 @@ void Closure::Saturate(const std::string& where, const Stated& stated) {
     changed |= ParallelLinesThroughAPointAreCoaxial();
     changed |= LinesThroughAPointOfAPlaneJoinIt();
     changed |= PlaneMembersAreNormalToTheNormal();
-    CheckNoSelfPerpendicular(where, stated);
+    if (SelfPerpendicular()) return {Conflict::Kind::kSelfPerpendicular};
     if (!changed) changed = CommonNormalsAreParallel();
-    CheckNotParallelKept(where, stated);
+    if (const Conflict lost = NotParallelLost()) return lost;
   }
+  return {};
 }
 
 }  // namespace pocsynth::engine

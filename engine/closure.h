@@ -46,6 +46,12 @@ class Closure {
   /// (common point with a prismatic joint).
   /// A relation that already holds changes nothing and costs a few lookups.
   void Add(int a, int b, Relation relation, const std::string& where);
+  /// Add without an exception, for the searches that try relations (the leg
+  /// generator, the chain printer): false when the relation contradicts what
+  /// is known, with Add's message in `why` if given (formatted only then).
+  /// After a false return the closure is unusable: only assign or destroy it.
+  bool TryAdd(int a, int b, Relation relation, const std::string& where,
+              std::string* why = nullptr);
   /// States the relations of one base or platform arrangement (`relation`
   /// on every pair, and `not_parallel` pairs), then closes once: the same
   /// closure as stating them one by one, in one fixpoint instead of one per
@@ -57,8 +63,11 @@ class Closure {
   void RequireNotParallel(int a, int b, const std::string& where);
   /// Called once every relation is stated: assumes the axes of a coplanar
   /// class to be in general position in their plane (not parallel unless
-  /// stated) and closes again. Idempotent.
+  /// stated) and closes again. Idempotent. Throws InvalidMechanism when the
+  /// assumption contradicts the stated relations.
   void Finalize();
+  /// Finalize without an exception, as TryAdd.
+  bool TryFinalize(std::string* why = nullptr);
 
   int size() const { return static_cast<int>(types_.size()); }
   JointType type(int j) const { return types_[j]; }
@@ -104,8 +113,33 @@ class Closure {
     int b = 0;
     const std::vector<std::pair<int, int>>* pairs = nullptr;  // kArrangement
   };
-  // Joins the classes `relation` asks for; false when it already held.
-  bool Apply(int a, int b, Relation relation, const std::string& where, const Stated& stated);
+  /// A contradiction Apply or Saturate found; its message is formatted
+  /// (Message) only for a caller that asks for it.
+  struct Conflict {
+    enum class Kind : std::uint8_t {
+      kNone,
+      kSelfRelation,        // a joint related to itself
+      kPointWithPrismatic,  // a common point has no meaning for a P
+      kSelfPerpendicular,   // a direction class normal to itself
+      kNotParallelLost,     // direction nodes x and y must not be parallel
+    } kind = Kind::kNone;
+    int x = 0;
+    int y = 0;
+    explicit operator bool() const { return kind != Kind::kNone; }
+  };
+  // Joins the classes `relation` asks for; false when it already held, or
+  // when it has no meaning (then `conflict` says why).
+  bool Apply(int a, int b, Relation relation, Conflict* conflict);
+  // Apply, then the fixpoint if anything changed.
+  Conflict AddQuietly(int a, int b, Relation relation);
+  // True when there is no conflict; else false, with the message in `why`.
+  bool Report(const std::string& where, const Stated& stated, const Conflict& conflict,
+              std::string* why) const;
+  static void ThrowOn(bool ok, const std::string& why);
+  std::string Message(const std::string& where, const Stated& stated,
+                      const Conflict& conflict) const;
+  std::string Contradicts(const std::string& where, const Stated& stated,
+                          const std::string& detail) const;
   // Square bit matrix over direction nodes, rows of `words_` 64-bit words.
   class BitTable {
    public:
@@ -124,7 +158,8 @@ class Closure {
   };
 
   std::string Describe(const Stated& stated) const;
-  void Saturate(const std::string& where, const Stated& stated);
+  // The rules to a fixpoint; stops at the first contradiction.
+  Conflict Saturate();
   // Saturate's rules, one round each; true when they joined a class or
   // added a perpendicular pair. They read the class roots of the round's
   // start (the scratch_*_root_ arrays).
@@ -134,13 +169,11 @@ class Closure {
   bool PlaneMembersAreNormalToTheNormal();
   bool CommonNormalsAreParallel();
   // The contradictions Saturate checks after its rules.
-  void CheckNoSelfPerpendicular(const std::string& where, const Stated& stated) const;
-  void CheckNotParallelKept(const std::string& where, const Stated& stated) const;
+  bool SelfPerpendicular() const;
+  Conflict NotParallelLost() const;
   // Rebuilds perpendicular_table_ (and, for the common-normal rule,
   // not_parallel_table_) on the current class representatives.
   void RebuildTables();
-  [[noreturn]] void Contradiction(const std::string& where, const Stated& stated,
-                                  const std::string& detail) const;
   bool UnionPoint(int a, int b);
   bool UnionPlane(int a, int b);
 

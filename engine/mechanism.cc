@@ -59,14 +59,6 @@ Closure Mechanism::MakeClosure(const MechanismSpec& spec, std::vector<int>* offs
   return Closure(std::move(types), std::move(names));
 }
 
-Closure LegClauseClosure(const LegSpec& leg) {
-  std::vector<std::string> names;
-  for (std::size_t j = 0; j < leg.joints.size(); ++j) names.push_back(fmt::format("joint {}", j + 1));
-  Closure closure(leg.joints, std::move(names));
-  for (const auto& clause : leg.clauses) closure.Add(clause.a, clause.b, clause.relation, clause.where);
-  return closure;
-}
-
 // Each leg enters as its closed matrix read back (LegFromMatrix), as the
 // enumerator's and the catalogue's legs do: the closure is not independent
 // of the order of its derivations (a line that joins a second coplanar

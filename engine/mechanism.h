@@ -7,13 +7,10 @@
 #include <vector>
 
 #include "engine/closure.h"
+#include "engine/leg_closure.h"  // LegClauseClosure, the leg part of a mechanism
 #include "engine/topology.h"
 
 namespace pocsynth::engine {
-
-/// The closure of one leg's own clauses, in joint order (not finalized).
-/// Throws InvalidMechanism when they contradict each other.
-Closure LegClauseClosure(const LegSpec& leg);
 
 class Mechanism {
  public:

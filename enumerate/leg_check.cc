@@ -40,31 +40,6 @@ using keeping_rules::IsVacuousPlane;
 using keeping_rules::JointList;
 using keeping_rules::Member;
 
-namespace leg_validity {
-
-Closure CloseMatrix(const TopologyMatrix& matrix) {
-  static const std::string kWhere = "leg";
-  static const std::vector<std::string> kNames = {"joint 1", "joint 2", "joint 3",
-                                                  "joint 4", "joint 5", "joint 6"};
-  const int f = static_cast<int>(matrix.size());
-  std::vector<JointType> types;
-  for (int i = 0; i < f; ++i) {
-    types.push_back(matrix[i][i] == engine::kRevoluteCode ? JointType::kRevolute
-                                                          : JointType::kPrismatic);
-  }
-  Closure closure(std::move(types), std::vector<std::string>(kNames.begin(), kNames.begin() + f));
-  for (int i = 0; i < f; ++i) {
-    for (int j = i + 1; j < f; ++j) {
-      if (matrix[i][j] != 0) closure.Add(i, j, static_cast<Relation>(matrix[i][j]), kWhere);
-    }
-  }
-  closure.Finalize();
-  return closure;
-}
-
-}  // namespace leg_validity
-
-using leg_validity::CloseMatrix;
 using leg_validity::Evaluation;
 
 const char* LegStatusName(LegStatus status) {
@@ -155,11 +130,8 @@ std::string ObviousDegeneracy(const Closure& c) {
 
 // A matrix closes to itself and its closure does not contradict itself.
 bool ClosesToItself(const TopologyMatrix& matrix) {
-  try {
-    return engine::ClosedMatrix(CloseMatrix(matrix)) == matrix;
-  } catch (const InvalidMechanism&) {
-    return false;
-  }
+  const std::optional<Closure> closure = engine::TryCloseMatrix(matrix);
+  return closure && engine::ClosedMatrix(*closure) == matrix;
 }
 
 // Two lines that meet, and nothing else, can be written as a common point
@@ -236,6 +208,19 @@ std::string NonCanonicalIntersection(const Closure& c, const TopologyMatrix& mat
   return {};
 }
 
+// The POC engine's realisation of a closed leg; nothing when no geometry
+// satisfies its closure (RealiseGeometry's one exception, for a closure
+// that is consistent as relations but not as geometry).
+std::optional<engine::Realisation> Realise(const engine::Mechanism& leg,
+                                           std::string* why = nullptr) {
+  try {
+    return engine::RealiseGeometry(leg, engine::kDefaultPocSeed);
+  } catch (const InvalidMechanism& e) {
+    if (why != nullptr) *why = e.what();
+    return std::nullopt;
+  }
+}
+
 // A common-point or coplanar class that the other relations already imply,
 // though the closure does not derive it (a relation that holds in every
 // realisation of the rest): the matrix without its codes is closed, has a
@@ -259,17 +244,14 @@ std::string RedundantClass(const Closure& c, const TopologyMatrix& matrix) {
         }
       }
       if (!shown || !ClosesToItself(without)) continue;
-      try {
-        engine::MechanismSpec spec;
-        spec.legs.push_back(engine::LegFromMatrix(without, "leg"));
-        const engine::Mechanism rest(std::move(spec));
-        const engine::Realisation realisation = engine::RealiseGeometry(rest, engine::kDefaultPocSeed);
-        if (!realisation.generic) continue;
-        if (engine::FindViolatedRelation(c, realisation.axes, engine::kRealisationTolerance).empty()) {
-          return fmt::format("the {} class of {} follows from the other relations",
-                             point ? "common-point" : "coplanar", JointList(info.members));
-        }
-      } catch (const InvalidMechanism&) {
+      engine::MechanismSpec spec;
+      spec.legs.push_back(engine::LegFromMatrix(without, "leg"));
+      const engine::Mechanism rest(std::move(spec));  // closes: `without` does
+      const std::optional<engine::Realisation> realisation = Realise(rest);
+      if (!realisation || !realisation->generic) continue;  // no geometry: no implication
+      if (engine::FindViolatedRelation(c, realisation->axes, engine::kRealisationTolerance).empty()) {
+        return fmt::format("the {} class of {} follows from the other relations",
+                           point ? "common-point" : "coplanar", JointList(info.members));
       }
     }
   }
@@ -279,37 +261,6 @@ std::string RedundantClass(const Closure& c, const TopologyMatrix& matrix) {
 // ---------------------------------------------------------------------------
 // The predicate, in stages the generator can stop between.
 // ---------------------------------------------------------------------------
-
-bool WellFormed(const TopologyMatrix& matrix, std::string* detail) {
-  const int f = static_cast<int>(matrix.size());
-  if (f < 1 || f > kMaxLegJoints) {
-    *detail = fmt::format("{} joints, expected 1..{}", f, kMaxLegJoints);
-    return false;
-  }
-  for (int i = 0; i < f; ++i) {
-    if (static_cast<int>(matrix[i].size()) != f) {
-      *detail = fmt::format("row {} has {} entries, expected {}", i + 1, matrix[i].size(), f);
-      return false;
-    }
-  }
-  for (int i = 0; i < f; ++i) {
-    const int diagonal = matrix[i][i];
-    if (diagonal != engine::kRevoluteCode && diagonal != engine::kPrismaticCode) {
-      *detail = fmt::format("row {}, column {}: joint code {} is neither 8 (R) nor 9 (P)", i + 1,
-                            i + 1, diagonal);
-      return false;
-    }
-    for (int j = 0; j < f; ++j) {
-      if (i == j) continue;
-      if (matrix[i][j] < 0 || matrix[i][j] > 5 || matrix[i][j] != matrix[j][i]) {
-        *detail = fmt::format("row {}, column {}: code {} is not a symmetric 0..5", i + 1, j + 1,
-                              matrix[i][j]);
-        return false;
-      }
-    }
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -332,13 +283,12 @@ Failure Fail(LegStatus status, std::string detail) {
 // formed, consistent, closed, pairwise relations keepable, not obviously
 // degenerate. Sets `closure` when they pass.
 Failure CombinatorialChecks(const TopologyMatrix& matrix, std::optional<Closure>& closure) {
-  std::string detail;
-  if (!WellFormed(matrix, &detail)) return Fail(LegStatus::kMalformed, detail);
-  try {
-    closure.emplace(CloseMatrix(matrix));
-  } catch (const InvalidMechanism& e) {
-    return Fail(LegStatus::kInconsistent, e.what());
+  if (std::string problem = engine::MatrixProblem(matrix, "leg"); !problem.empty()) {
+    return Fail(LegStatus::kMalformed, problem);
   }
+  std::string why;
+  closure = engine::TryCloseMatrix(matrix, &why);
+  if (!closure) return Fail(LegStatus::kInconsistent, why);
   if (engine::ClosedMatrix(*closure) != matrix) {
     closure.reset();  // the closure of another matrix
     return Fail(LegStatus::kNotClosed, "its closure shows other codes");
@@ -390,15 +340,12 @@ Failure RankCheck(const TopologyMatrix& matrix, bool& generic, std::string& non_
   const int f = static_cast<int>(matrix.size());
   engine::MechanismSpec one_leg;
   one_leg.legs.push_back(engine::LegFromMatrix(matrix, "leg"));
-  engine::Realisation realisation;
-  std::optional<engine::Mechanism> mechanism;
-  try {
-    mechanism.emplace(std::move(one_leg));
-    realisation = engine::RealiseGeometry(*mechanism, engine::kDefaultPocSeed);
-  } catch (const InvalidMechanism& e) {
-    return Fail(LegStatus::kInconsistent, e.what());
-  }
-  const engine::LegPoc poc = engine::ComputeLegPoc(mechanism->closure(), 0, f, realisation.axes);
+  const engine::Mechanism mechanism(std::move(one_leg));  // closes: the matrix did
+  std::string why;
+  const std::optional<engine::Realisation> found = Realise(mechanism, &why);
+  if (!found) return Fail(LegStatus::kInconsistent, why);
+  const engine::Realisation& realisation = *found;
+  const engine::LegPoc poc = engine::ComputeLegPoc(mechanism.closure(), 0, f, realisation.axes);
   if (poc.space.dim() < f) {
     return Fail(LegStatus::kDegenerate, fmt::format("rank {} below {} joints", poc.space.dim(), f));
   }
@@ -477,13 +424,8 @@ using leg_validity::Evaluate;
 LegCheck CheckLeg(const TopologyMatrix& matrix) { return Evaluate(matrix, false).check; }
 
 std::string ImpliedClass(const TopologyMatrix& matrix) {
-  std::string detail;
-  if (!WellFormed(matrix, &detail)) return {};
-  try {
-    return RedundantClass(CloseMatrix(matrix), matrix);
-  } catch (const InvalidMechanism&) {
-    return {};
-  }
+  const std::optional<Closure> closure = engine::TryCloseMatrix(matrix);
+  return closure ? RedundantClass(*closure, matrix) : std::string();
 }
 
 bool IsValidLeg(const TopologyMatrix& matrix, bool* leg_invariant) {

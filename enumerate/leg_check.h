@@ -60,10 +60,6 @@ bool IsValidLeg(const engine::TopologyMatrix& matrix, bool* leg_invariant = null
 
 namespace leg_validity {
 
-// engine::CloseLeg(engine::LegFromMatrix(matrix)) without the position
-// strings of every cell. Throws InvalidMechanism like CloseLeg.
-engine::Closure CloseMatrix(const engine::TopologyMatrix& matrix);
-
 struct Evaluation {
   LegCheck check;
   bool extendable = false;  // some longer leg may have this as its first joints

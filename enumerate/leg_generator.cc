@@ -67,52 +67,6 @@ bool CodeFits(int code, bool revolute_a, bool revolute_b) {
   return revolute_a || revolute_b || code != static_cast<int>(Relation::kParallel);
 }
 
-// engine::PrintChain, or, where it throws (it closes subsets of the
-// relations, and Closure::Finalize can declare a subset contradictory when
-// its generic-plane assumption excludes a parallel that only the other
-// relations force), the same form built without closing contradictory
-// subsets: neighbour operators, then the non-neighbour clauses, dropped from
-// the last while the rest still closes to the matrix.
-std::string CanonicalChain(const TopologyMatrix& matrix, const Closure& closure) {
-  try {
-    return engine::PrintChain(closure);
-  } catch (const InvalidMechanism&) {
-  }
-  const int f = static_cast<int>(matrix.size());
-  engine::LegSpec spec;
-  std::string chain;
-  for (int j = 0; j < f; ++j) {
-    spec.joints.push_back(closure.type(j));
-    if (j > 0) {
-      const auto relation = static_cast<Relation>(matrix[j - 1][j]);
-      chain += engine::OperatorText(relation, engine::OperatorStyle::kAscii);
-      spec.clauses.push_back({j - 1, j, relation, "printer"});
-    }
-    chain += engine::JointLetter(closure.type(j));
-  }
-  const std::size_t neighbours = spec.clauses.size();
-  for (int i = 0; i < f; ++i) {
-    for (int j = i + 2; j < f; ++j) {
-      if (matrix[i][j] != 0) spec.clauses.push_back({i, j, static_cast<Relation>(matrix[i][j]), "printer"});
-    }
-  }
-  for (std::size_t k = spec.clauses.size(); k-- > neighbours;) {
-    engine::LegSpec without = spec;
-    without.clauses.erase(without.clauses.begin() + static_cast<std::ptrdiff_t>(k));
-    try {
-      if (engine::ClosedMatrix(engine::CloseLeg(without)) == matrix) spec = std::move(without);
-    } catch (const InvalidMechanism&) {
-    }
-  }
-  for (std::size_t k = neighbours; k < spec.clauses.size(); ++k) {
-    const auto& clause = spec.clauses[k];
-    chain += fmt::format("; {}{}{}", clause.a + 1,
-                         engine::OperatorText(clause.relation, engine::OperatorStyle::kAscii),
-                         clause.b + 1);
-  }
-  return chain;
-}
-
 class Generator {
  public:
   Generator(int max_joints, GenerationStats* stats) : max_joints_(max_joints), stats_(stats) {}
@@ -145,7 +99,7 @@ class Generator {
     GeneratedLeg leg;
     leg.matrix = matrix;
     leg.spec = engine::LegFromMatrix(matrix, "leg");
-    leg.chain = CanonicalChain(matrix, *evaluation.closure);
+    leg.chain = engine::PrintChain(*evaluation.closure);
     // A generated leg never reports an error; short positions keep a
     // 6-joint list of several 100k legs small.
     for (auto& clause : leg.spec.clauses) clause.where = "leg";

@@ -26,9 +26,8 @@ struct GeneratedLeg {
   /// The leg read back from `matrix` (engine::LegFromMatrix; clause
   /// positions shortened to "leg").
   engine::LegSpec spec;
-  /// Canonical chain: engine::PrintChain of the closure, or, for the few legs
-  /// where PrintChain throws, the same form built without closing
-  /// contradictory subsets. Parses back to `matrix`.
+  /// Canonical chain: engine::PrintChain of the closure. Parses back to
+  /// `matrix` (tested on every generated leg).
   std::string chain;
   int joint_count = 0;
   /// True when every relation survives any motion of the leg's own joints.

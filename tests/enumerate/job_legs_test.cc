@@ -2,6 +2,7 @@
 // one AnalyzePoc finds for the leg alone (the independent computation the
 // leg table used to repeat per leg), and a designer's leg is refused with
 // its label.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,8 @@
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
 #include "enumerate/job_legs.h"
+#include "enumerate/mechanism_analysis.h"
+#include "enumerate/mechanism_source.h"
 #include "enumerate/work_item.h"
 
 namespace pocsynth::enumerate {
@@ -100,6 +103,29 @@ TEST(JobLegs, ADesignersInvalidLegIsRefusedWithItsLabel) {
       EXPECT_NE(std::string(e.what()).find("--with-leg 2"), std::string::npos) << e.what();
     }
   }
+}
+
+// Each leg is closed once between generation and analysis: building the
+// table closes every leg once (its clause closure), and analysing
+// mechanisms (POC route with finite mobility, numeric check, actuation)
+// closes no leg again, however many mechanisms share it. Counted by
+// engine::LegClosingCount, which every leg closer increments.
+TEST(JobLegs, EachLegIsClosedOnceBetweenGenerationAndAnalysis) {
+  const std::vector<GeneratedLeg> legs = GenerateLegs(3);
+  const std::uint64_t before_table = engine::LegClosingCount();
+  const LegTable table = LegTableOf(legs);
+  EXPECT_EQ(engine::LegClosingCount() - before_table, legs.size());
+  const SymmetricSource source(table.summaries, 3, 3);
+  const std::uint64_t before_analysis = engine::LegClosingCount();
+  int analysed = 0, verified = 0;
+  for (std::uint64_t index = 0; index < source.size() && index < 3000; index += 7) {
+    const AnalysedItem item = AnalyseItem(source.At(index), table, AnalysisOptions{});
+    analysed += item.outcome == Outcome::kAnalysed;
+    verified += item.numeric_run;
+  }
+  EXPECT_GT(analysed, 100);
+  EXPECT_GT(verified, 10);
+  EXPECT_EQ(engine::LegClosingCount(), before_analysis);
 }
 
 }  // namespace
