@@ -25,7 +25,7 @@ const std::vector<GeneratedLeg>& Legs() {
 void BM_LegTableOfCheckedLegs(benchmark::State& state) {
   for (auto _ : state) {
     const LegTable table = LegTableOf(Legs());
-    benchmark::DoNotOptimize(table.closures.data());
+    benchmark::DoNotOptimize(table.legs.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(Legs().size()));
 }
@@ -40,12 +40,12 @@ void BM_LegTableReanalysingEachLeg(benchmark::State& state) {
     const LegTable table = LegTableOf(legs);
     tbb::parallel_for(std::size_t{0}, legs.size(), [&](std::size_t i) {
       engine::MechanismSpec single;
-      single.legs.push_back(legs[i].spec);
+      single.legs.push_back(table.legs[i].spec);
       const engine::PocResult poc = engine::AnalyzePoc(engine::Mechanism(single));
-      dimensions[i] = poc.t + poc.r + engine::CloseLeg(legs[i].spec).size();
+      dimensions[i] = poc.t + poc.r + engine::CloseLeg(table.legs[i].spec).size();
     });
     benchmark::DoNotOptimize(dimensions.data());
-    benchmark::DoNotOptimize(table.closures.data());
+    benchmark::DoNotOptimize(table.legs.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long>(Legs().size()));
 }

@@ -343,11 +343,10 @@ std::vector<CatalogueEntry> CatalogueReader::Query(const Filter& filter) {
 
 namespace {
 
-// The clause closures of the stored legs a scan has met, by leg id: the
-// mechanism of a row is built the way the enumerator built it (its legs'
-// closures, then the presets), each leg closed once per scan, not once per
-// row.
-using LegClosures = std::map<std::int64_t, engine::Closure>;
+// The stored legs a scan has met, closed once each, by leg id: the mechanism
+// of a row is built the way the enumerator built it (references to its closed
+// legs, then the presets), each leg closed once per scan, not once per row.
+using LegClosures = std::map<std::int64_t, engine::ClosedLeg>;
 
 // Whether a decoded row passes the checks that run on the stored data in C++
 // (no column holds them).
@@ -355,16 +354,15 @@ bool PassesComputedChecks(const Filter& filter, const CatalogueEntry& entry,
                           LegClosures& leg_closures) {
   if (!filter.hide_degenerate) return true;
   try {
-    engine::MechanismSpec spec = SpecOfEntry(entry);
-    std::vector<const engine::Closure*> closures;
-    for (std::size_t l = 0; l < spec.legs.size(); ++l) {
+    std::vector<const engine::ClosedLeg*> legs;
+    for (std::size_t l = 0; l < entry.legs.size(); ++l) {
       auto found = leg_closures.find(entry.legs[l].id);
       if (found == leg_closures.end()) {
-        found = leg_closures.emplace(entry.legs[l].id, engine::LegClauseClosure(spec.legs[l])).first;
+        found = leg_closures.emplace(entry.legs[l].id, ClosedLegOfEntry(entry, l)).first;
       }
-      closures.push_back(&found->second);
+      legs.push_back(&found->second);
     }
-    const engine::Mechanism mechanism(std::move(spec), closures);
+    const engine::Mechanism mechanism = MechanismOfEntry(entry, legs);
     return !engine::FindDegenerateGeometry(mechanism).any();
   } catch (const InvalidMechanism&) {
     return false;  // a stored row that no longer closes is not shown as a design

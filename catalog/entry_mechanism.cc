@@ -36,11 +36,15 @@ engine::TopologyMatrix MatrixOfText(const std::string& text, std::int64_t leg_id
   return matrix;
 }
 
+std::string NameOfEntry(const CatalogueEntry& entry) {
+  return fmt::format("catalogue row {}", entry.mechanism.id);
+}
+
 }  // namespace
 
 engine::MechanismSpec SpecOfEntry(const CatalogueEntry& entry) {
   engine::MechanismSpec spec;
-  spec.name = fmt::format("catalogue row {}", entry.mechanism.id);
+  spec.name = NameOfEntry(entry);
   for (std::size_t l = 0; l < entry.legs.size(); ++l) {
     spec.legs.push_back(engine::LegFromMatrix(MatrixOfText(entry.legs[l].matrix, entry.legs[l].id),
                                               fmt::format("leg {}", l + 1)));
@@ -48,6 +52,18 @@ engine::MechanismSpec SpecOfEntry(const CatalogueEntry& entry) {
   spec.base.preset = entry.mechanism.base;
   spec.platform.preset = entry.mechanism.platform;
   return spec;
+}
+
+engine::ClosedLeg ClosedLegOfEntry(const CatalogueEntry& entry, std::size_t l) {
+  const LegRow& leg = entry.legs[l];
+  return engine::CloseLegOnce(MatrixOfText(leg.matrix, leg.id),
+                              fmt::format("catalogue leg {}", leg.id), leg.t, leg.r);
+}
+
+engine::Mechanism MechanismOfEntry(const CatalogueEntry& entry,
+                                   const std::vector<const engine::ClosedLeg*>& legs) {
+  return engine::Mechanism(legs, {entry.mechanism.base, {}, "base"},
+                           {entry.mechanism.platform, {}, "platform"}, NameOfEntry(entry));
 }
 
 }  // namespace pocsynth::catalog

@@ -4,6 +4,11 @@
 #pragma once
 
 #include "catalog/catalogue_rows.h"
+#include <cstddef>
+#include <vector>
+
+#include "engine/closed_leg.h"
+#include "engine/mechanism.h"
 #include "engine/topology.h"
 
 namespace pocsynth::catalog {
@@ -12,5 +17,19 @@ namespace pocsynth::catalog {
 /// ...), base and platform presets, named "catalogue row <id>". Throws
 /// Error when a stored matrix is not one (a damaged catalogue).
 engine::MechanismSpec SpecOfEntry(const CatalogueEntry& entry);
+
+/// Leg `l` of `entry` closed once (engine::CloseLegOnce of its stored
+/// matrix, labelled "catalogue leg <id>", as a scan shares it between rows,
+/// with its stored own POC), for a scan that
+/// builds the mechanisms of many rows from legs closed once each. Throws
+/// Error when the stored matrix is not one, InvalidMechanism when it does
+/// not close.
+engine::ClosedLeg ClosedLegOfEntry(const CatalogueEntry& entry, std::size_t l);
+
+/// The mechanism of `entry` from its closed legs (ClosedLegOfEntry, in leg
+/// order; referenced, so they must outlive it) and its presets: the closure
+/// of engine::Mechanism(SpecOfEntry(entry)).
+engine::Mechanism MechanismOfEntry(const CatalogueEntry& entry,
+                                   const std::vector<const engine::ClosedLeg*>& legs);
 
 }  // namespace pocsynth::catalog

@@ -119,7 +119,7 @@ std::string MotionDirectionsText(int t, int r, const engine::OutputDirections& t
 nlohmann::json ReportJson(const Mechanism& mechanism, const PocResult& poc,
                           const engine::NumericResult* numeric) {
   nlohmann::json out;
-  out["name"] = mechanism.spec().name;
+  out["name"] = mechanism.name();
   out["dof"] = poc.dof;
   out["poc"] = {{"t", poc.t},
                 {"r", poc.r},
@@ -128,7 +128,7 @@ nlohmann::json ReportJson(const Mechanism& mechanism, const PocResult& poc,
                 {"rotations", poc.rotations.refs}};
   out["legs"] = nlohmann::json::array();
   for (int l = 0; l < mechanism.leg_count(); ++l) {
-    const engine::Closure leg = engine::CloseLeg(mechanism.spec().legs[l]);
+    const engine::Closure leg = engine::CloseLeg(mechanism.leg(l));
     const engine::LegPoc& leg_poc = poc.legs[l];
     nlohmann::json subchains = nlohmann::json::array();
     for (const auto& chain : leg_poc.subchains) {
@@ -181,7 +181,7 @@ nlohmann::json ReportJson(const Mechanism& mechanism, const PocResult& poc,
 std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
                        const engine::NumericResult* numeric) {
   std::string text;
-  if (!mechanism.spec().name.empty()) text += fmt::format("{}\n", mechanism.spec().name);
+  if (!mechanism.name().empty()) text += fmt::format("{}\n", mechanism.name());
   text += fmt::format("DOF: {}\n", DofText(poc));
   text += fmt::format("POC: {}\n", PlatformPocText(poc));
   text += MotionText(poc);
@@ -191,7 +191,7 @@ std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
   }
   text += RelationsText(poc.mobility);
   for (int l = 0; l < mechanism.leg_count(); ++l) {
-    const engine::Closure leg = engine::CloseLeg(mechanism.spec().legs[l]);
+    const engine::Closure leg = engine::CloseLeg(mechanism.leg(l));
     const engine::LegPoc& leg_poc = poc.legs[l];
     text += fmt::format("  leg {}: {}  POC {}  M = [{}; {}]\n", l + 1,
                         engine::CompactChain(engine::PrintChain(leg)),

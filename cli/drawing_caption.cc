@@ -24,23 +24,23 @@ std::string NotationOf(const engine::Mechanism& mechanism) {
   // Legs with the same closed chain share an id, as catalogue legs do.
   std::vector<catalog::LegRow> legs;
   std::vector<std::string> seen;
-  for (const engine::LegSpec& leg : mechanism.spec().legs) {
+  for (int l = 0; l < mechanism.leg_count(); ++l) {
     catalog::LegRow row;
-    row.chain = engine::PrintChain(engine::CloseLeg(leg));
+    row.chain = engine::PrintChain(engine::CloseLeg(mechanism.leg(l)));
     const auto at = std::find(seen.begin(), seen.end(), row.chain);
     row.id = at - seen.begin();
     if (at == seen.end()) seen.push_back(row.chain);
     legs.push_back(row);
   }
-  return catalog::MechanismNotation(legs, mechanism.spec().base.preset,
-                                    mechanism.spec().platform.preset);
+  return catalog::MechanismNotation(legs, mechanism.base().preset,
+                                    mechanism.platform().preset);
 }
 
 draw::Caption CaptionOf(const engine::Mechanism& mechanism, const engine::PocResult& poc,
                         std::uint64_t seed, const std::string& note) {
   draw::Caption caption;
   const std::string notation = NotationOf(mechanism);
-  const std::string& name = mechanism.spec().name;
+  const std::string& name = mechanism.name();
   caption.title = name.empty() ? notation : name;
   if (!name.empty() && name != notation) caption.lines.push_back(notation);
   std::string motion = poc.label;
@@ -56,8 +56,8 @@ draw::Caption CaptionOf(const engine::Mechanism& mechanism, const engine::PocRes
   caption.lines.push_back(fmt::format(
       "Generic realisation, seed {} (pocsynth analyze --json: \"geometry\"); view: z up", seed));
   if (!note.empty()) caption.lines.push_back(note);
-  for (const engine::LegSpec& leg : mechanism.spec().legs) {
-    caption.legs.push_back(engine::PrintChain(engine::CloseLeg(leg)));
+  for (int l = 0; l < mechanism.leg_count(); ++l) {
+    caption.legs.push_back(engine::PrintChain(engine::CloseLeg(mechanism.leg(l))));
   }
   return caption;
 }

@@ -22,7 +22,7 @@ int RunExport(const ExportOptions& options) {
   const engine::Realisation realisation = engine::DisplayRealisation(mechanism);
   mjcf::MjcfOptions mjcf_options;
   mjcf_options.model_name =
-      mechanism.spec().name.empty() ? NotationOf(mechanism) : mechanism.spec().name;
+      mechanism.name().empty() ? NotationOf(mechanism) : mechanism.name();
   // Motors on the best actuation scheme (a topological fact: decided on the
   // POC route's realisation, valid for the drawn one too).
   const engine::Realisation generic = engine::RealiseGeometry(mechanism, engine::kDefaultPocSeed);

@@ -5,6 +5,7 @@ add_library(pocsynth_engine
   closure.cc
   chain_notation.cc
   leg_closure.cc
+  closed_leg.cc
   mechanism.cc
   mechanism_json.cc
   json_limits.cc

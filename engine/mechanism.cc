@@ -29,34 +29,53 @@ std::vector<std::pair<int, int>> AllPairs(const std::vector<int>& joints) {
 }  // namespace
 
 std::pair<std::vector<JointType>, std::vector<std::string>> Mechanism::Layout(
-    const MechanismSpec& spec, std::vector<int>* offsets, bool with_names) {
+    const LegRefs& legs, std::vector<int>* offsets, bool with_names) {
   std::vector<JointType> types;
   std::vector<std::string> names;
-  if (spec.legs.empty()) throw InvalidMechanism("mechanism: no legs");
-  if (spec.legs.size() > kMaxLegs) {
+  if (legs.empty()) throw InvalidMechanism("mechanism: no legs");
+  if (legs.size() > kMaxLegs) {
     throw InvalidMechanism(fmt::format("mechanism: {} legs, at most {} are supported",
-                                       spec.legs.size(), kMaxLegs));
+                                       legs.size(), kMaxLegs));
   }
-  for (std::size_t l = 0; l < spec.legs.size(); ++l) {
-    if (spec.legs[l].joints.empty()) {
+  for (std::size_t l = 0; l < legs.size(); ++l) {
+    const std::vector<JointType>& joints = legs[l]->joints;
+    if (joints.empty()) {
       throw InvalidMechanism(fmt::format("leg {}: no joints", l + 1));
     }
-    if (spec.legs[l].joints.size() > kMaxLegJoints) {
+    if (joints.size() > kMaxLegJoints) {
       throw InvalidMechanism(fmt::format("leg {}: {} joints, at most {} are supported", l + 1,
-                                         spec.legs[l].joints.size(), kMaxLegJoints));
+                                         joints.size(), kMaxLegJoints));
     }
     offsets->push_back(static_cast<int>(types.size()));
-    for (std::size_t j = 0; j < spec.legs[l].joints.size(); ++j) {
-      types.push_back(spec.legs[l].joints[j]);
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      types.push_back(joints[j]);
       if (with_names) names.push_back(JointRef{static_cast<int>(l), static_cast<int>(j)}.ToString());
     }
   }
   return {std::move(types), std::move(names)};
 }
 
-Closure Mechanism::MakeClosure(const MechanismSpec& spec, std::vector<int>* offsets) {
-  auto [types, names] = Layout(spec, offsets, /*with_names=*/true);
+Closure Mechanism::MakeClosure(const LegRefs& legs, std::vector<int>* offsets) {
+  auto [types, names] = Layout(legs, offsets, /*with_names=*/true);
   return Closure(std::move(types), std::move(names));
+}
+
+Mechanism::LegRefs Mechanism::RefsOf(const std::vector<LegSpec>& legs) {
+  LegRefs refs;
+  for (const LegSpec& leg : legs) refs.push_back(&leg);
+  return refs;
+}
+
+Mechanism::LegRefs Mechanism::RefsOf(const std::vector<const ClosedLeg*>& legs) {
+  LegRefs refs;
+  for (const ClosedLeg* leg : legs) refs.push_back(&leg->spec);
+  return refs;
+}
+
+Closure Mechanism::UnionOf(const std::vector<const ClosedLeg*>& legs) {
+  std::vector<const Closure*> parts;
+  for (const ClosedLeg* leg : legs) parts.push_back(&leg->clauses);
+  return Closure::DisjointUnion(parts);
 }
 
 // Each leg enters as its closed matrix read back (LegFromMatrix), as the
@@ -68,27 +87,33 @@ Closure Mechanism::MakeClosure(const MechanismSpec& spec, std::vector<int>* offs
 // mechanism. Errors of the leg itself come from CloseLeg, with the clauses'
 // own positions.
 Mechanism::Mechanism(MechanismSpec spec)
-    : spec_(std::move(spec)), closure_(MakeClosure(spec_, &offsets_)) {
+    : name_(std::move(spec.name)),
+      owned_legs_(std::make_shared<const std::vector<LegSpec>>(std::move(spec.legs))),
+      legs_(RefsOf(*owned_legs_)),
+      base_(std::move(spec.base)),
+      platform_(std::move(spec.platform)),
+      closure_(MakeClosure(legs_, &offsets_)) {
   for (int l = 0; l < leg_count(); ++l) {
-    const LegSpec closed =
-        LegFromMatrix(ClosedMatrix(CloseLeg(spec_.legs[l])), spec_.legs[l].label);
+    const LegSpec closed = LegFromMatrix(ClosedMatrix(CloseLeg(leg(l))), leg(l).label);
     for (const auto& clause : closed.clauses) {
       closure_.Add(Global(l, clause.a), Global(l, clause.b), clause.relation, clause.where);
     }
   }
-  ApplyArrangement(spec_.base, /*last_joint=*/false);
-  ApplyArrangement(spec_.platform, /*last_joint=*/true);
+  ApplyArrangement(base_, /*last_joint=*/false);
+  ApplyArrangement(platform_, /*last_joint=*/true);
   closure_.Finalize();
 }
 
-Mechanism::Mechanism(MechanismSpec spec, const std::vector<const Closure*>& leg_closures)
-    : spec_(std::move(spec)),
-      closure_((Layout(spec_, &offsets_, /*with_names=*/false),
-                Closure::DisjointUnion(leg_closures))) {
-  POCSYNTH_CHECK(static_cast<int>(leg_closures.size()) == leg_count());
-  for (int l = 0; l < leg_count(); ++l) POCSYNTH_CHECK(leg_closures[l]->size() == joint_count(l));
-  ApplyArrangement(spec_.base, /*last_joint=*/false);
-  ApplyArrangement(spec_.platform, /*last_joint=*/true);
+// Layout checks the sizes (and fills offsets_) before the union is built.
+Mechanism::Mechanism(const std::vector<const ClosedLeg*>& legs, Arrangement base,
+                     Arrangement platform, std::string name)
+    : name_(std::move(name)),
+      legs_(RefsOf(legs)),
+      base_(std::move(base)),
+      platform_(std::move(platform)),
+      closure_((Layout(legs_, &offsets_, /*with_names=*/false), UnionOf(legs))) {
+  ApplyArrangement(base_, /*last_joint=*/false);
+  ApplyArrangement(platform_, /*last_joint=*/true);
   closure_.Finalize();
 }
 

@@ -20,7 +20,7 @@ GeneratedLeg LegOfChain(const std::string& chain, const std::string& label) {
     throw InvalidMechanism(fmt::format("{}: '{}' is not a valid leg for enumeration ({})", label,
                                        chain, check.detail));
   }
-  leg.spec = engine::LegFromMatrix(leg.matrix, label);
+  leg.label = label;
   leg.chain = engine::PrintChain(closed);
   leg.joint_count = closed.size();
   leg.leg_invariant = check.leg_invariant;

@@ -98,11 +98,7 @@ class Generator {
   void Emit(const TopologyMatrix& matrix, const Evaluation& evaluation) {
     GeneratedLeg leg;
     leg.matrix = matrix;
-    leg.spec = engine::LegFromMatrix(matrix, "leg");
     leg.chain = engine::PrintChain(*evaluation.closure);
-    // A generated leg never reports an error; short positions keep a
-    // 6-joint list of several 100k legs small.
-    for (auto& clause : leg.spec.clauses) clause.where = "leg";
     leg.joint_count = static_cast<int>(matrix.size());
     leg.leg_invariant = evaluation.check.leg_invariant;
     leg.t = evaluation.check.t;

@@ -23,9 +23,9 @@ struct GeneratedLeg {
   /// The closed ordered topology matrix (diagonal 8/9, display codes): the
   /// leg's identity. Two inputs with the same closed matrix are this leg.
   engine::TopologyMatrix matrix;
-  /// The leg read back from `matrix` (engine::LegFromMatrix; clause
-  /// positions shortened to "leg").
-  engine::LegSpec spec;
+  /// What messages about the leg call it: "leg" for a generated leg,
+  /// "--with-leg N" for a designer's.
+  std::string label = "leg";
   /// Canonical chain: engine::PrintChain of the closure. Parses back to
   /// `matrix` (tested on every generated leg).
   std::string chain;

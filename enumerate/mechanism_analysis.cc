@@ -33,40 +33,31 @@ std::uint64_t ClosureSignature(const engine::Mechanism& mechanism) {
   return hash;
 }
 
-engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table) {
-  std::vector<const engine::Closure*> legs;
-  for (int l = 0; l < item.leg_count; ++l) legs.push_back(&table.closures[item.legs[l]]);
-  return engine::Mechanism(SpecOf(item, table), legs);
-}
 
 }  // namespace
 
 LegTable LegTableOf(const std::vector<GeneratedLeg>& legs) {
   LegTable table;
   const std::size_t n = legs.size();
-  table.specs.reserve(n);
-  table.summaries.reserve(n);
-  for (const GeneratedLeg& leg : legs) {
-    table.specs.push_back(leg.spec);
-    table.summaries.push_back(SummaryOf(leg));
-  }
-  // Clause closures are built, not closed: a mechanism closes them together
-  // with its arrangements (Closure::DisjointUnion).
-  std::vector<std::optional<engine::Closure>> closures(n);
+  // Clause closures only: a mechanism closes them together with its
+  // arrangements (Closure::DisjointUnion).
+  std::vector<std::optional<engine::ClosedLeg>> closed(n);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
-    closures[i].emplace(engine::LegClauseClosure(table.specs[i]));
+    closed[i].emplace(engine::CloseLegOnce(legs[i].matrix, legs[i].label, legs[i].t, legs[i].r));
   });
-  table.closures.reserve(n);
-  for (auto& closure : closures) table.closures.push_back(std::move(*closure));
+  table.legs.reserve(n);
+  table.summaries.reserve(n);
+  for (auto& leg : closed) {
+    table.summaries.push_back(SummaryOf(*leg));
+    table.legs.push_back(std::move(*leg));
+  }
   return table;
 }
 
-engine::MechanismSpec SpecOf(const WorkItem& item, const LegTable& table) {
-  engine::MechanismSpec spec;
-  for (int l = 0; l < item.leg_count; ++l) spec.legs.push_back(table.specs[item.legs[l]]);
-  spec.base.preset = item.base;
-  spec.platform.preset = item.platform;
-  return spec;
+engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table) {
+  std::vector<const engine::ClosedLeg*> legs;
+  for (int l = 0; l < item.leg_count; ++l) legs.push_back(&table.legs[item.legs[l]]);
+  return engine::Mechanism(legs, {item.base, {}, "base"}, {item.platform, {}, "platform"});
 }
 
 AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,

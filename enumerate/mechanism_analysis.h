@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/closed_leg.h"
+#include "engine/mechanism.h"
 #include "engine/mobility.h"
 #include "engine/screw_check.h"
 #include "engine/topology.h"
@@ -16,18 +18,16 @@
 
 namespace pocsynth::enumerate {
 
-/// The legs of a job: specs to build mechanisms from, summaries for the
-/// sources. Shared read-only by every thread.
+/// The legs of a job, each closed once (engine::ClosedLeg: a mechanism is
+/// built from references to them and closes only its arrangements), with
+/// their summaries for the sources. Shared read-only by every thread.
 struct LegTable {
-  std::vector<engine::LegSpec> specs;
+  std::vector<engine::ClosedLeg> legs;
   std::vector<LegSummary> summaries;
-  /// engine::LegClauseClosure of each spec, so that a mechanism closes only
-  /// its arrangements.
-  std::vector<engine::Closure> closures;
 };
 
-/// The table of checked legs: their specs, summaries (from what the check
-/// found: no leg is analysed again) and clause closures (in parallel).
+/// The table of checked legs: each closed once (engine::CloseLegOnce, in
+/// parallel) with the own POC its check found (no leg is analysed again).
 LegTable LegTableOf(const std::vector<GeneratedLeg>& legs);
 
 struct AnalysisOptions {
@@ -89,8 +89,9 @@ struct AnalysedItem {
   std::uint64_t best_scheme = 0;
 };
 
-/// Builds the mechanism spec of an item (legs in order, presets).
-engine::MechanismSpec SpecOf(const WorkItem& item, const LegTable& table);
+/// The mechanism of an item: references to its legs in the table (which
+/// must outlive it), and its presets.
+engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table);
 
 AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
                          const AnalysisOptions& options);

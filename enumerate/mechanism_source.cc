@@ -6,13 +6,13 @@
 
 namespace pocsynth::enumerate {
 
-LegSummary SummaryOf(const GeneratedLeg& leg) {
+LegSummary SummaryOf(const engine::ClosedLeg& leg) {
   LegSummary summary;
-  summary.joints = leg.joint_count;
+  summary.joints = leg.joints();
   summary.t = leg.t;
   summary.r = leg.r;
-  summary.first_revolute = leg.matrix.front().front() == engine::kRevoluteCode;
-  summary.last_revolute = leg.matrix.back().back() == engine::kRevoluteCode;
+  summary.first_revolute = leg.first_revolute();
+  summary.last_revolute = leg.last_revolute();
   return summary;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/closed_leg.h"
 #include "engine/topology.h"
 #include "enumerate/leg_generator.h"
 #include "enumerate/work_item.h"
@@ -20,9 +21,9 @@ struct LegSummary {
   bool last_revolute = false;
 };
 
-/// The summary of one checked leg: joint count, end-joint types and its own
+/// The summary of one closed leg: joint count, end-joint types and its own
 /// POC (as CheckLeg found it).
-LegSummary SummaryOf(const GeneratedLeg& leg);
+LegSummary SummaryOf(const engine::ClosedLeg& leg);
 
 class MechanismSource {
  public:

@@ -41,7 +41,7 @@ TEST(Examples, EveryReferenceMechanismIsAnExampleWithItsPublishedMobility) {
     const std::string file = kExamples + "/" + std::string(listed["file"]);
     ASSERT_TRUE(std::filesystem::exists(file)) << file;
     const Mechanism mechanism(ReadMechanismFile(file));
-    EXPECT_EQ(mechanism.spec().name, name);
+    EXPECT_EQ(mechanism.name(), name);
     const PocResult poc = AnalyzePoc(mechanism);
     EXPECT_EQ(poc.dof, reference["dof"]) << name;
     EXPECT_EQ(poc.t, reference["t"]) << name;

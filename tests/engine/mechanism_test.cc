@@ -39,9 +39,10 @@ std::vector<int> Signature(const Closure& closure) {
 }
 
 std::optional<std::vector<int>> SignatureOf(const MechanismSpec& spec,
-                                            const std::vector<const Closure*>* legs) {
+                                            const std::vector<const ClosedLeg*>* legs) {
   try {
-    return Signature(legs ? Mechanism(spec, *legs).closure() : Mechanism(spec).closure());
+    return Signature(legs ? Mechanism(*legs, spec.base, spec.platform).closure()
+                          : Mechanism(spec).closure());
   } catch (const InvalidMechanism&) {
     return std::nullopt;
   }
@@ -81,15 +82,15 @@ std::vector<enumerate::GeneratedLeg>* MechanismConstruction::legs_ = nullptr;
 TEST_F(MechanismConstruction, LegClosuresGiveTheSameClosureAsStatingEveryClause) {
   int compared = 0, invalid = 0;
   for (const auto* leg : Sample()) {
-    const Closure leg_closure = LegClauseClosure(leg->spec);
+    const ClosedLeg closed = CloseLegOnce(leg->matrix, "leg", leg->t, leg->r);
     for (int k : {2, 3}) {
       for (ArrangementPreset base : kPresets) {
         for (ArrangementPreset platform : kPresets) {
           MechanismSpec spec;
-          spec.legs.assign(k, leg->spec);
+          spec.legs.assign(k, LegFromMatrix(leg->matrix, "leg"));
           spec.base.preset = base;
           spec.platform.preset = platform;
-          const std::vector<const Closure*> parts(k, &leg_closure);
+          const std::vector<const ClosedLeg*> parts(k, &closed);
           const auto slow = SignatureOf(spec, nullptr);
           const auto fast = SignatureOf(spec, &parts);
           ASSERT_EQ(slow.has_value(), fast.has_value()) << leg->chain << " k=" << k;
@@ -120,7 +121,7 @@ TEST_F(MechanismConstruction, PresetsStatedAtOnceEqualTheirMatrixStatedCellByCel
             continue;
           }
           MechanismSpec preset;
-          preset.legs.assign(k, leg->spec);
+          preset.legs.assign(k, LegFromMatrix(leg->matrix, "leg"));
           preset.base.preset = base;
           preset.platform.preset = platform;
           MechanismSpec matrix = preset;

@@ -24,12 +24,13 @@ namespace {
 TEST(JobLegs, CheckedPocIsTheLegsOwnAnalyzePoc) {
   const JobLegs job = BuildJobLegs(4, {"U-P-S"});
   ASSERT_EQ(job.generated.size(), job.table.summaries.size());
-  ASSERT_EQ(job.generated.back().spec.label, "--with-leg 1");  // U-P-S, added last
+  ASSERT_EQ(job.generated.back().label, "--with-leg 1");  // U-P-S, added last
+  ASSERT_EQ(job.table.legs.back().spec.label, "--with-leg 1");
   int spatial = 0;
   for (std::size_t i = 0; i < job.generated.size(); ++i) {
     const GeneratedLeg& leg = job.generated[i];
     engine::MechanismSpec single;
-    single.legs.push_back(leg.spec);
+    single.legs.push_back(engine::LegFromMatrix(leg.matrix, leg.label));
     const engine::PocResult poc = engine::AnalyzePoc(engine::Mechanism(single));
     ASSERT_EQ(leg.t, poc.t) << leg.chain;
     ASSERT_EQ(leg.r, poc.r) << leg.chain;
@@ -37,8 +38,9 @@ TEST(JobLegs, CheckedPocIsTheLegsOwnAnalyzePoc) {
     EXPECT_EQ(summary.t, poc.t) << leg.chain;
     EXPECT_EQ(summary.r, poc.r) << leg.chain;
     EXPECT_EQ(summary.joints, leg.joint_count) << leg.chain;
-    EXPECT_EQ(summary.first_revolute, leg.spec.joints.front() == engine::JointType::kRevolute);
-    EXPECT_EQ(summary.last_revolute, leg.spec.joints.back() == engine::JointType::kRevolute);
+    EXPECT_EQ(summary.first_revolute, leg.matrix.front().front() == engine::kRevoluteCode);
+    EXPECT_EQ(summary.last_revolute, leg.matrix.back().back() == engine::kRevoluteCode);
+    EXPECT_EQ(job.table.legs[i].matrix, leg.matrix);
     spatial += poc.t == 3 && poc.r == 3;
   }
   EXPECT_GT(spatial, 0);  // some legs (U-P-S) are unconstrained

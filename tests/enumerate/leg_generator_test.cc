@@ -176,10 +176,10 @@ TEST(LegGenerator, EachLegOnceInDeterministicOrder) {
   }
   for (const GeneratedLeg& leg : legs) {
     EXPECT_EQ(leg.joint_count, static_cast<int>(leg.matrix.size()));
-    EXPECT_EQ(engine::ClosedMatrix(engine::CloseLeg(leg.spec)), leg.matrix) << leg.chain;
+    EXPECT_EQ(engine::ClosedMatrix(*engine::TryCloseMatrix(leg.matrix)), leg.matrix) << leg.chain;
     // The chain is the canonical notation and reads back as the same leg.
     EXPECT_EQ(MatrixOf(leg.chain), leg.matrix) << leg.chain;
-    EXPECT_EQ(leg.chain, engine::PrintChain(engine::CloseLeg(leg.spec)));
+    EXPECT_EQ(leg.chain, engine::PrintChain(*engine::TryCloseMatrix(leg.matrix)));
   }
   const std::vector<GeneratedLeg> again = GenerateLegs(4);
   ASSERT_EQ(again.size(), legs.size());

@@ -17,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const engine::Mechanism mechanism(engine::ParseMechanismJson(text, "fuzz.json"));
     engine::AnalyzePoc(mechanism);
-    for (const engine::LegSpec& leg : mechanism.spec().legs) {
-      fuzz::CheckLegRoundTrips(engine::CloseLeg(leg));
+    for (int l = 0; l < mechanism.leg_count(); ++l) {
+      fuzz::CheckLegRoundTrips(engine::CloseLeg(mechanism.leg(l)));
     }
   } catch (const Error&) {
   }
