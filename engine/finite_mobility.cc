@@ -131,16 +131,25 @@ class LocalDimensionTest {
           "a sampled displacement is neither tangent nor normal to the motion";
       return Undecided(out);
     }
-    // The two farthest samples are generic points of the components they
-    // reached; their closure kernels bound the dimension there, which the
-    // displacements at q0 overstate when q0 is a singular point (a cone of
-    // motions spans more than its dimension).
+    std::vector<FirstOrder> landing;
+    if (!Land(large, landing, out)) return Undecided(out);
+    if (!Classify(displaced, landing, large, small, out)) return Undecided(out);
+    if (!detail_.empty()) out.detail = detail_;
+    return out;
+  }
+
+  // The two farthest samples are generic points of the components they
+  // reached; their closure kernels bound the dimension there, which the
+  // displacements at q0 overstate when q0 is a singular point (a cone of
+  // motions spans more than its dimension). Fills `landing` with their first
+  // orders; false when one is unclear (detail_ says so).
+  bool Land(const std::vector<Sample>& large, std::vector<FirstOrder>& landing,
+            FiniteMobility& out) {
     std::vector<int> order(large.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) {
       return large[a].distance > large[b].distance;
     });
-    std::vector<FirstOrder> landing;
     for (int i = 0; i < std::min<int>(2, static_cast<int>(order.size())); ++i) {
       LoopState state;
       JointVector q = large[order[i]].q;
@@ -151,7 +160,7 @@ class LocalDimensionTest {
       landing_q_.push_back(q);
       if (!landing.back().clear) {
         detail_ = "the rank at a nearby configuration is unclear";
-        return Undecided(out);
+        return false;
       }
       if (relations_ != nullptr) continue;  // kept by construction
       const std::string broken =
@@ -163,6 +172,15 @@ class LocalDimensionTest {
         out.detail = fmt::format("{} at a nearby configuration", broken);
       }
     }
+    return true;
+  }
+
+  // The class from the tangent count `displaced` and the landings' first
+  // orders; false when it stays undecided (detail_ says why).
+  bool Classify(int displaced, const std::vector<FirstOrder>& landing,
+                const std::vector<Sample>& large, const std::vector<Sample>& small,
+                FiniteMobility& out) {
+    const int m0 = reference_.dof;
     // The largest component reached: the closure's own motion. Which motion
     // keeps the declared relations is FollowOperationMode's question (a
     // landing that happens to keep them may sit on a thinner part of a
@@ -187,7 +205,7 @@ class LocalDimensionTest {
         detail_ =
             "the platform's motion at a nearby regular configuration is "
             "unclear";
-        return Undecided(out);
+        return false;
       }
       out.mobility_class = MobilityClass::kSingular;
       out.t = at.t;
@@ -202,10 +220,9 @@ class LocalDimensionTest {
       // sampled platform displacements, at the same two radii.
       out.mobility_class = MobilityClass::kShaky;
       if (out.dof > 0 && !PlatformFromDisplacements(large, small, out))
-        return Undecided(out);
+        return false;
     }
-    if (!detail_.empty()) out.detail = detail_;
-    return out;
+    return true;
   }
 
   /// The nearby configuration whose first order decided the result (after a
