@@ -1,5 +1,7 @@
 # catalog: the SQLite catalogue (row types, writer, reader). The only module
-# that includes <sqlite3.h>; it knows nothing of the analysis code.
+# that includes <sqlite3.h>. Uses engine for a stored row's legs and
+# mechanism and the checks a query runs on them (degenerate geometry); knows
+# nothing of enumerate or its pipeline.
 
 # schema/catalogue.sql is embedded as a string constant, so the program and
 # the documentation read one file; editing it re-runs the configure step.
@@ -27,8 +29,9 @@ target_include_directories(pocsynth_catalog
   PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_features(pocsynth_catalog PUBLIC cxx_std_20)
-# Public headers use engine/error.h and engine/topology.h (Error,
-# ArrangementPreset, MotionLabel); <sqlite3.h> stays inside the .cc files.
+# Public headers use engine's error, topology, closed-leg and mechanism
+# headers (Error, ArrangementPreset, MotionLabel, ClosedLeg, Mechanism);
+# <sqlite3.h> stays inside the .cc files.
 target_link_libraries(pocsynth_catalog
   PUBLIC pocsynth_engine
   PRIVATE SQLite::SQLite3 pocsynth_warnings)
