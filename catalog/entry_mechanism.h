@@ -1,12 +1,12 @@
-// A catalogue row as a mechanism spec again: its legs' closed matrices and
-// its presets, for the analysis of a stored row and the checks a query runs
-// on the stored data (degenerate geometry, type).
+// A catalogue row as a mechanism again: its legs' closed matrices and its
+// presets, for the analysis of a stored row (a spec) and the checks a query
+// runs on the stored data (degenerate geometry, type; closed legs).
 #pragma once
 
-#include "catalog/catalogue_rows.h"
 #include <cstddef>
 #include <vector>
 
+#include "catalog/catalogue_rows.h"
 #include "engine/closed_leg.h"
 #include "engine/mechanism.h"
 #include "engine/topology.h"

@@ -66,7 +66,8 @@ class Closure {
   /// stated) and closes again. Idempotent. Throws InvalidMechanism when the
   /// assumption contradicts the stated relations.
   void Finalize();
-  /// Finalize without an exception, as TryAdd.
+  /// Finalize without an exception, as TryAdd: after a false return the
+  /// closure is unusable (a second call would return true).
   bool TryFinalize(std::string* why = nullptr);
 
   int size() const { return static_cast<int>(types_.size()); }

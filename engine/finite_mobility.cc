@@ -138,6 +138,13 @@ class LocalDimensionTest {
     return out;
   }
 
+  /// The nearby configuration whose first order decided the result (after a
+  /// decided Run that reached the landing step).
+  const JointVector* ChosenLanding() const {
+    return chosen_ >= 0 ? &landing_q_[chosen_] : nullptr;
+  }
+
+ private:
   // The two farthest samples are generic points of the components they
   // reached; their closure kernels bound the dimension there, which the
   // displacements at q0 overstate when q0 is a singular point (a cone of
@@ -225,13 +232,6 @@ class LocalDimensionTest {
     return true;
   }
 
-  /// The nearby configuration whose first order decided the result (after a
-  /// decided Run that reached the landing step).
-  const JointVector* ChosenLanding() const {
-    return chosen_ >= 0 ? &landing_q_[chosen_] : nullptr;
-  }
-
- private:
   JointVector RandomKernelDirection() {
     Eigen::VectorXd g(reference_.dof);
     for (Eigen::Index i = 0; i < g.size(); ++i) g(i) = random_.Normal();
