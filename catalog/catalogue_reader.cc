@@ -346,19 +346,19 @@ namespace {
 // The stored legs a scan has met, closed once each, by leg id: the mechanism
 // of a row is built the way the enumerator built it (references to its closed
 // legs, then the presets), each leg closed once per scan, not once per row.
-using LegClosures = std::map<std::int64_t, engine::ClosedLeg>;
+using ClosedLegsById = std::map<std::int64_t, engine::ClosedLeg>;
 
 // Whether a decoded row passes the checks that run on the stored data in C++
 // (no column holds them).
 bool PassesComputedChecks(const Filter& filter, const CatalogueEntry& entry,
-                          LegClosures& leg_closures) {
+                          ClosedLegsById& closed_legs) {
   if (!filter.hide_degenerate) return true;
   try {
     std::vector<const engine::ClosedLeg*> legs;
     for (std::size_t l = 0; l < entry.legs.size(); ++l) {
-      auto found = leg_closures.find(entry.legs[l].id);
-      if (found == leg_closures.end()) {
-        found = leg_closures.emplace(entry.legs[l].id, ClosedLegOfEntry(entry, l)).first;
+      auto found = closed_legs.find(entry.legs[l].id);
+      if (found == closed_legs.end()) {
+        found = closed_legs.emplace(entry.legs[l].id, ClosedLegOfEntry(entry, l)).first;
       }
       legs.push_back(&found->second);
     }
@@ -385,11 +385,11 @@ void CatalogueReader::Scan(const Filter& filter,
   BindAll(select, query.values, index);
   if (sql_limit) select.Bind(index++, *filter.limit);
   CatalogueEntry entry;
-  LegClosures leg_closures;
+  ClosedLegsById closed_legs;
   try {
     while (select.Step()) {
       impl_->Decode(select, entry);
-      if (!PassesComputedChecks(filter, entry, leg_closures)) continue;
+      if (!PassesComputedChecks(filter, entry, closed_legs)) continue;
       if (!visit(entry)) return;
     }
   } catch (const SqliteError& e) {
