@@ -12,7 +12,7 @@
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
 #include "enumerate/leg_generator.h"
-#include "enumerate/mechanism_analysis.h"
+#include "enumerate/item_analysis.h"
 
 namespace pocsynth::enumerate {
 namespace {

@@ -10,16 +10,13 @@
 #include <variant>
 
 #include "catalog/database.h"
-#include "catalog/entry_mechanism.h"
 #include "catalog/motion_label.h"
 #include "catalog/notation.h"
 #include "catalog/row_codec.h"
 #include "catalog/schema.h"
 #include "catalog/sqlite_error.h"
 #include "catalog/statement.h"
-#include "engine/degenerate_geometry.h"
 #include "engine/error.h"
-#include "engine/mechanism.h"
 
 namespace pocsynth::catalog {
 namespace {
@@ -135,17 +132,23 @@ void AddMotionTerms(const Filter& filter, Terms& terms) {
               std::int64_t{*filter.legs});
   }
   if (filter.dof) terms.Add(CodeSql(code_bits::kDof) + " = ?", std::int64_t{*filter.dof});
-  if (filter.mobile_only) terms.Add(CodeSql(code_bits::kDof) + " > 0");
+}
+
+/// The default listing (engine::MechanismSummary::Listing; the view's
+/// unlisted_reason IS NULL): finite dof > 0, and no bit of the undecided
+/// flag, the mobility class or the degeneracy kinds set.
+std::string ListedSql() {
+  namespace bits = motion_bits;
+  const std::int64_t unlisted_bits = bits::kClass.Put(bits::kClass.Mask()) |
+                                     bits::kUndecided.Put(1) |
+                                     bits::kDegeneracy.Put(bits::kDegeneracy.Mask());
+  return fmt::format("{} > 0 AND (motion & {}) = 0", CodeSql(code_bits::kDof), unlisted_bits);
 }
 
 // The finite motion's class, the actuation, overconstraints and presets.
 void AddRowTerms(const Filter& filter, Terms& terms) {
   // mechanisms.motion, bits of row_codec.h's motion_bits.
-  if (filter.regular_only) {
-    // Regular and decided: an undecided finite analysis keeps class 0.
-    terms.Add(fmt::format("{} = 0 AND {} = 0", FieldSql(motion_bits::kClass, "motion"),
-                          FieldSql(motion_bits::kUndecided, "motion")));
-  }
+  if (filter.listed_only) terms.Add(ListedSql());
   if (filter.pure_only) terms.Add(FieldSql(motion_bits::kPure, "motion") + " = 1");
   // mechanisms.actuation, bits of row_codec.h's actuation_bits: decided, with
   // a valid scheme (a NULL actuation, not checked, fails both).
@@ -341,55 +344,20 @@ std::vector<CatalogueEntry> CatalogueReader::Query(const Filter& filter) {
   return entries;
 }
 
-namespace {
-
-// The stored legs a scan has met, closed once each, by leg id: the mechanism
-// of a row is built the way the enumerator built it (references to its closed
-// legs, then the presets), each leg closed once per scan, not once per row.
-using ClosedLegsById = std::map<std::int64_t, engine::ClosedLeg>;
-
-// Whether a decoded row passes the checks that run on the stored data in C++
-// (no column holds them).
-bool PassesComputedChecks(const Filter& filter, const CatalogueEntry& entry,
-                          ClosedLegsById& closed_legs) {
-  if (!filter.hide_degenerate) return true;
-  try {
-    std::vector<const engine::ClosedLeg*> legs;
-    for (std::size_t l = 0; l < entry.legs.size(); ++l) {
-      auto found = closed_legs.find(entry.legs[l].id);
-      if (found == closed_legs.end()) {
-        found = closed_legs.emplace(entry.legs[l].id, ClosedLegOfEntry(entry, l)).first;
-      }
-      legs.push_back(&found->second);
-    }
-    const engine::Mechanism mechanism = MechanismOfEntry(entry, legs);
-    return !engine::FindDegenerateGeometry(mechanism).any();
-  } catch (const InvalidMechanism&) {
-    return false;  // a stored row that no longer closes is not shown as a design
-  }
-}
-
-}  // namespace
-
 void CatalogueReader::Scan(const Filter& filter,
                            const std::function<bool(const CatalogueEntry&)>& visit) {
   const QuerySql query = BuildQuery(filter);
   std::string sql =
       "SELECT id, leg_ref, code, motion, actuation FROM mechanisms" + query.where + query.order;
-  // The computed checks drop rows after SQLite's LIMIT would have counted
-  // them: then the limit is applied here.
-  const bool sql_limit = filter.limit && !filter.hide_degenerate;
-  if (sql_limit) sql += " LIMIT ?";
+  if (filter.limit) sql += " LIMIT ?";
   Statement select(impl_->db, sql);
   int index = 1;
   BindAll(select, query.values, index);
-  if (sql_limit) select.Bind(index++, *filter.limit);
+  if (filter.limit) select.Bind(index++, *filter.limit);
   CatalogueEntry entry;
-  ClosedLegsById closed_legs;
   try {
     while (select.Step()) {
       impl_->Decode(select, entry);
-      if (!PassesComputedChecks(filter, entry, closed_legs)) continue;
       if (!visit(entry)) return;
     }
   } catch (const SqliteError& e) {
@@ -447,16 +415,6 @@ std::optional<CatalogueEntry> CatalogueReader::Entry(std::int64_t id) {
 }
 
 std::int64_t CatalogueReader::Count(const Filter& filter) {
-  if (filter.hide_degenerate) {
-    std::int64_t count = 0;
-    Filter every = filter;
-    every.limit.reset();
-    Scan(every, [&count](const CatalogueEntry&) {
-      ++count;
-      return true;
-    });
-    return count;
-  }
   const QuerySql query = BuildQuery(filter);
   Statement count(impl_->db, "SELECT count(*) FROM mechanisms" + query.where);
   int index = 1;

@@ -18,8 +18,8 @@ class Database;
 /// Reads a catalogue; single-threaded. Query order (Filter::order):
 /// kSimplestFirst (see Order) uses the query index when both t and r are
 /// given; kId is the generation order. Without the index (a run still being
-/// written) queries scan. Filter::hide_degenerate and Types() close each
-/// row's mechanism again from its stored legs (tens of microseconds a row).
+/// written) queries scan. Every filter is SQL: the default listing was decided
+/// when the rows were written (Filter::listed_only).
 class CatalogueReader {
  public:
   /// Opens `path` read-only. Throws SqliteError when it cannot be opened,
@@ -62,8 +62,7 @@ class CatalogueReader {
   bool HasQueryIndex();
 
  private:
-  // Matching rows in order, SQL limit applied only when no computed check
-  // runs; stops when `visit` returns false.
+  // Matching rows in order, up to the limit; stops when `visit` returns false.
   void Scan(const Filter& filter, const std::function<bool(const CatalogueEntry&)>& visit);
 
   struct Impl;

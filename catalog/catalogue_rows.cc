@@ -2,7 +2,6 @@
 #include "catalog/catalogue_rows.h"
 
 #include <cctype>
-#include <numeric>
 
 #include <fmt/format.h>
 
@@ -26,10 +25,6 @@ std::optional<RunStatus> RunStatusFromName(std::string_view name) {
     if (name == RunStatusName(status)) return status;
   }
   return std::nullopt;
-}
-
-int MechanismRow::overconstraints() const {
-  return 6 * (leg_count() - 1) - std::accumulate(loop_xi.begin(), loop_xi.end(), 0);
 }
 
 std::string NormalizeLegType(std::string_view letters) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/mechanism_summary.h"
 #include "engine/result_status.h"
 #include "engine/topology.h"
 
@@ -26,46 +27,13 @@ using engine::MobilityClass;
 using engine::NumericStatus;
 using engine::PocStatus;
 
-/// The finite-mobility figures beside the finite dof, t, r of a row
-/// (design.md section 7).
-struct MobilityRow {
-  MobilityClass mobility_class = MobilityClass::kRegular;
-  /// First order: the closure-Jacobian kernel at the reference configuration
-  /// (instantaneous_dof >= dof; each 0..kMaxDof, t and r 0..3).
-  int instantaneous_dof = 0;
-  int instantaneous_t = 0;
-  int instantaneous_r = 0;
-  int internal_dof = 0;  ///< leg motions with the platform held still, 0..31
-  bool pure = false;     ///< the platform motion is a displacement subgroup
-  /// False when the finite analysis could not decide (engine
-  /// FiniteMobility::decided): dof, t, r are then the first-order figures.
-  bool decided = true;
-  /// The result follows the operation mode of the declared relations, which
-  /// the mechanism can leave at the reference configuration (engine
-  /// FiniteMobility::leaves_mode).
-  bool leaves_mode = false;
-  /// False when no motion keeps the declared relations: the figures are the
-  /// mechanism's motion, not of its declared topology.
-  bool keeps_relations = true;
-
-  friend bool operator==(const MobilityRow&, const MobilityRow&) = default;
-};
-
-/// The actuation of a mechanism (engine/actuation.h): its valid schemes of
-/// driven joints. Absent from a row when it was not checked (numeric check
-/// not run: --verify none, or an immobile row).
-struct ActuationRow {
-  /// False when the actuation could not be decided (a shaky or singular
-  /// reference configuration, an undecided POC result); nothing else is set.
-  bool decided = true;
-  /// Valid schemes, 0..kMaxStoredSchemes (larger counts are stored as that).
-  int schemes = 0;
-  /// The best scheme, engine::PackScheme's form (per leg l, bits 6l..6l+5
-  /// = its driven joints); 0 when there is none.
-  std::uint64_t best = 0;
-  friend bool operator==(const ActuationRow&, const ActuationRow&) = default;
-};
-inline constexpr int kMaxStoredSchemes = 65535;
+/// The parts of a row's analysis, engine::MechanismSummary's (one type,
+/// written by the codec and read back into the same).
+using MobilityRow = engine::MobilitySummary;
+using ActuationRow = engine::ActuationSummary;
+using NumericRow = engine::NumericSummary;
+using DegeneracyRow = engine::DegeneracySummary;
+using engine::kMaxStoredSchemes;
 
 /// State of an enumeration run (runs.status).
 enum class RunStatus : std::uint8_t { kRunning, kFinished, kFailed, kInterrupted };
@@ -90,49 +58,22 @@ struct LegRow {
   friend bool operator==(const LegRow&, const LegRow&) = default;
 };
 
-/// Result of the numeric screw check of one mechanism.
-struct NumericRow {
-  int dof = 0;  ///< 0..kMaxDof
-  int t = 0;    ///< 0..3
-  int r = 0;    ///< 0..3
-  bool full_cycle = false;
-  bool agrees = false;  ///< POC rules and numeric check agree (finite results)
-  NumericStatus status = NumericStatus::kOk;
-  /// Both routes decided a finite result of the declared relations
-  /// (engine::EnginesComparable); agrees is false where they did not.
-  bool compared = false;
-
-  friend bool operator==(const NumericRow&, const NumericRow&) = default;
-};
-
-/// One mechanism (table mechanisms): k legs, arrangements and results.
-struct MechanismRow {
+/// One mechanism (table mechanisms): k legs, arrangements, and its analysis
+/// (the engine's summary, as AnalyseMechanism filled it).
+struct MechanismRow : engine::MechanismSummary {
   std::int64_t id = 0;  ///< assigned by the writer; ignored by AddMechanism
   /// Leg ids (LegRow::id), leg 1 first; k = legs.size(), 1..kMaxLegs.
   std::vector<std::int64_t> legs;
   /// A preset (kMatrix is not storable).
   engine::ArrangementPreset base = engine::ArrangementPreset::kGeneral;
   engine::ArrangementPreset platform = engine::ArrangementPreset::kGeneral;
-  /// The finite result: the local dimension of the configuration space and
-  /// the platform's motion along it (eq. (5) and the POC where regular).
-  int dof = 0;  ///< 0..kMaxDof
-  int t = 0;    ///< platform translations, 0..3
-  int r = 0;    ///< platform rotations, 0..3
-  MobilityRow mobility;
-  /// xi_Lj of the loops j = 1..k-1 (eq. 6), each 0..6.
-  std::vector<int> loop_xi;
-  PocStatus status = PocStatus::kDecided;
-  /// Set when the numeric check was run.
-  std::optional<NumericRow> numeric;
-  /// Set when the actuation was checked (with the numeric check).
-  std::optional<ActuationRow> actuation;
   /// Total joints of the legs: computed by the writer from the legs (the
   /// value given is ignored), filled by the reader.
   int joints = 0;
 
   int leg_count() const { return static_cast<int>(legs.size()); }
-  /// The POC method's count: 6 (k - 1) - sum of xi_Lj.
-  int overconstraints() const;
+  engine::MechanismSummary& summary() { return *this; }
+  const engine::MechanismSummary& summary() const { return *this; }
 
   friend bool operator==(const MechanismRow&, const MechanismRow&) = default;
 };
@@ -177,11 +118,10 @@ struct Filter {
   std::optional<std::string> leg_type;
   std::optional<engine::ArrangementPreset> base;      ///< a preset, not kMatrix
   std::optional<engine::ArrangementPreset> platform;  ///< a preset, not kMatrix
-  /// Only rows with a finite DOF > 0.
-  bool mobile_only = false;
-  /// Only rows whose reference configuration is regular (mobility class) and
-  /// whose finite mobility was decided.
-  bool regular_only = false;
+  /// Only the rows of the default listing (engine::MechanismSummary::Listing,
+  /// the view column listed): mobile (finite DOF > 0), decided, regular, free
+  /// of degenerate geometry. Decided when the row was written: one SQL term.
+  bool listed_only = false;
   /// Only rows whose platform motion is a displacement subgroup.
   bool pure_only = false;
   /// Only rows with a valid actuation scheme ...
@@ -189,10 +129,6 @@ struct Filter {
   /// ... whose best drives first joints only (motors on the base; a leg may
   /// have none where the DOF is below the leg count).
   bool actuated_base = false;
-  /// Only rows free of degenerate geometry (engine::FindDegenerateGeometry,
-  /// computed from the stored legs and presets while reading: no column
-  /// holds it).
-  bool hide_degenerate = false;
   std::optional<std::int64_t> limit;
   Order order = Order::kSimplestFirst;
 };

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cstdint>
 
+#include "engine/degenerate_geometry.h"
 #include "engine/error.h"
 
 namespace pocsynth::catalog {
@@ -26,6 +27,10 @@ static_assert(static_cast<int>(NumericStatus::kOk) == 0 &&
 static_assert(static_cast<int>(MobilityClass::kRegular) == 0 &&
               static_cast<int>(MobilityClass::kShaky) == 1 &&
               static_cast<int>(MobilityClass::kSingular) == 2);
+
+// Bit k of the stored degeneracy is DegeneracyKind k.
+static_assert(engine::kDegeneracyKinds == motion_bits::kDegeneracy.width &&
+              static_cast<int>(engine::DegeneracyKind::kIdleJoints) == 3);
 
 void CheckRange(int value, int low, int high, const char* field) {
   if (value < low || value > high) {
@@ -108,6 +113,14 @@ std::int64_t PackMotionCode(const MechanismRow& row) {
   code |= bits::kUndecided.Put(!m.decided);
   code |= bits::kLeavesMode.Put(m.leaves_mode);
   code |= bits::kBreaksRelations.Put(!m.keeps_relations);
+  if (row.degeneracy) {
+    if (row.degeneracy->kinds > bits::kDegeneracy.Mask()) {
+      throw Error(fmt::format("mechanism row: degeneracy kinds {:#x} outside the catalogue's {} bits",
+                              row.degeneracy->kinds, bits::kDegeneracy.width));
+    }
+    code |= bits::kDegeneracyChecked.Put(1);
+    code |= bits::kDegeneracy.Put(row.degeneracy->kinds);
+  }
   return code;
 }
 
@@ -127,6 +140,10 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   m.leaves_mode = bits::kLeavesMode.Get(motion) != 0;
   m.keeps_relations = bits::kBreaksRelations.Get(motion) == 0;
   if (row.numeric) row.numeric->compared = bits::kCompared.Get(motion) != 0;
+  row.degeneracy.reset();
+  if (bits::kDegeneracyChecked.Get(motion) != 0) {
+    row.degeneracy = DegeneracyRow{static_cast<std::uint8_t>(bits::kDegeneracy.Get(motion))};
+  }
 }
 
 std::optional<std::int64_t> PackActuationCode(const MechanismRow& row) {

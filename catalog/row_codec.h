@@ -84,6 +84,9 @@ inline constexpr BitField kCompared{17, 1};         // numeric check rows only
 inline constexpr BitField kUndecided{18, 1};        // the finite analysis did not decide
 inline constexpr BitField kLeavesMode{19, 1};       // an operation mode the mechanism can leave
 inline constexpr BitField kBreaksRelations{20, 1};  // no motion keeps the declared relations
+inline constexpr BitField kDegeneracyChecked{21, 1};  // degenerate geometry looked for (v5)
+/// The kinds found, bit k = engine::DegeneracyKind k (v5).
+inline constexpr BitField kDegeneracy{22, 4};
 
 static_assert(kClass.shift == 0 && kPure.shift == kClass.End() &&
               kInstantaneousDof.shift == kPure.End() &&
@@ -92,14 +95,16 @@ static_assert(kClass.shift == 0 && kPure.shift == kClass.End() &&
               kInternalDof.shift == kInstantaneousR.End() &&
               kCompared.shift == kInternalDof.End() &&
               kUndecided.shift == kCompared.End() && kLeavesMode.shift == kUndecided.End() &&
-              kBreaksRelations.shift == kLeavesMode.End());
+              kBreaksRelations.shift == kLeavesMode.End() &&
+              kDegeneracyChecked.shift == kBreaksRelations.End() &&
+              kDegeneracy.shift == kDegeneracyChecked.End());
 static_assert(kInstantaneousDof.Mask() == kMaxDof && kInternalDof.Mask() == kMaxDof);
 }  // namespace motion_bits
 
-/// mechanisms.motion of `row` (its mobility and finite dof, t, r). Throws
+/// mechanisms.motion of `row` (its mobility, degeneracy, finite dof, t, r). Throws
 /// Error naming the field when a value is out of range.
 std::int64_t PackMotionCode(const MechanismRow& row);
-/// Unpacks mechanisms.motion into row.mobility; row.dof, t, r must be set
+/// Unpacks mechanisms.motion into row.mobility and row.degeneracy; row.dof, t, r must be set
 /// (UnpackMechanismCode first).
 void UnpackMotionCode(std::int64_t motion, MechanismRow& row);
 

@@ -85,11 +85,13 @@ void CheckSchema(Database& db) {
   if (*version < kSchemaVersion) {
     // Version 1 stored first-order (instantaneous) mobility as the result,
     // version 2 no actuation, version 3 the mechanism's motion where only an
-    // operation mode keeps the declared relations; none can be migrated
-    // without analysing the rows again.
+    // operation mode keeps the declared relations, version 4 no listing
+    // decision (the degenerate geometry was computed at query time); none
+    // can be migrated without analysing the rows again.
     const char* what = *version == 1   ? "first-order mobility"
                        : *version == 2 ? "no actuation schemes"
-                                       : "no operation modes of the declared relations";
+                       : *version == 3 ? "no operation modes of the declared relations"
+                                       : "no stored degenerate geometry, which the listing needs";
     throw Error(fmt::format(
         "{} has catalogue schema version {} ({}); this program reads version "
         "{}: rebuild it with `pocsynth enumerate --db NEW.db` and the parameters of its run{}",

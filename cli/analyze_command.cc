@@ -22,6 +22,7 @@
 #include "engine/actuation.h"
 #include "engine/degenerate_geometry.h"
 #include "engine/engine_agreement.h"
+#include "engine/mechanism_analysis.h"
 #include "engine/error.h"
 #include "engine/mechanism_json.h"
 #include "engine/mechanism_notation.h"
@@ -94,39 +95,6 @@ engine::MechanismSpec SpecFromOptions(const AnalyzeOptions& options,
   return engine::SpecFromTexts(chains, options.base, options.platform, options.name);
 }
 
-// The stored row against this analysis: the fields the catalogue keeps.
-struct Reproduction {
-  bool poc = false;      // dof, t, r, loops, overconstraints
-  bool numeric = true;   // the numeric fields, where stored and run here
-  bool actuation = true;  // the scheme count and the best scheme, where stored
-};
-
-Reproduction Compare(const catalog::CatalogueEntry& row, const engine::PocResult& poc,
-                     const engine::NumericResult* numeric,
-                     const engine::ActuationSchemes& schemes) {
-  const catalog::MechanismRow& m = row.mechanism;
-  std::vector<int> loops;
-  for (const auto& loop : poc.loops) loops.push_back(loop.xi());
-  Reproduction out;
-  out.poc = m.dof == poc.dof && m.t == poc.t && m.r == poc.r && m.loop_xi == loops &&
-            m.overconstraints() == poc.overconstraints &&
-            static_cast<int>(m.status) == static_cast<int>(poc.status);
-  if (m.numeric && numeric != nullptr) {
-    out.numeric = m.numeric->dof == numeric->dof && m.numeric->t == numeric->t &&
-                  m.numeric->r == numeric->r && m.numeric->full_cycle == numeric->full_cycle &&
-                  m.numeric->agrees == engine::EnginesAgree(poc, *numeric) &&
-                  static_cast<int>(m.numeric->status) == static_cast<int>(numeric->status);
-  }
-  if (m.actuation) {
-    const std::uint64_t best = schemes.schemes.empty() ? 0 : engine::PackScheme(schemes.schemes.front());
-    out.actuation = m.actuation->decided == schemes.decided &&
-                    (!schemes.decided ||
-                     (m.actuation->schemes == std::min(schemes.count, catalog::kMaxStoredSchemes) &&
-                      m.actuation->best == best));
-  }
-  return out;
-}
-
 }  // namespace
 
 int RunAnalyze(const AnalyzeOptions& options) {
@@ -135,21 +103,26 @@ int RunAnalyze(const AnalyzeOptions& options) {
   // Bad driven joints are refused before any analysis runs.
   std::optional<engine::DrivenJoints> driven;
   if (!options.actuated.empty()) driven = engine::ParseDrivenJoints(options.actuated, mechanism);
-  const engine::Realisation geometry = engine::RealiseGeometry(mechanism, engine::kDefaultPocSeed);
-  const engine::PocResult poc = engine::AnalyzePoc(mechanism, geometry);
-  const engine::ActuationAnalysis actuation(mechanism, geometry, poc);
-  const engine::ActuationSchemes schemes = actuation.Schemes(kListedSchemesJson);
-  std::optional<engine::ActuationVerdict> given;
-  if (driven) given = actuation.Check(*driven);
-  std::optional<engine::NumericResult> numeric;
   // A stored row that was checked numerically is compared with a new check.
-  if (options.verify || (row && row->mechanism.numeric)) {
-    numeric = engine::CheckNumerically(mechanism);
+  engine::AnalysisOptions analysis_options;
+  analysis_options.name_directions = true;
+  analysis_options.numeric_check = options.verify || (row && row->mechanism.numeric)
+                                       ? engine::RunWhen::kAlways
+                                       : engine::RunWhen::kNever;
+  analysis_options.actuation = engine::RunWhen::kAlways;
+  analysis_options.listed_schemes = kListedSchemesJson;
+  analysis_options.degeneracy = engine::RunWhen::kAlways;
+  const engine::MechanismAnalysis analysis = engine::AnalyseMechanism(mechanism, analysis_options);
+  const engine::PocResult& poc = analysis.poc;
+  const engine::ActuationSchemes& schemes = *analysis.schemes;
+  const engine::DegenerateGeometry& degenerate = *analysis.degenerate;
+  std::optional<engine::ActuationVerdict> given;
+  if (driven) {
+    given = engine::ActuationAnalysis(mechanism, analysis.geometry, poc).Check(*driven);
   }
-  const engine::NumericResult* verified = numeric ? &*numeric : nullptr;
-  const engine::DegenerateGeometry degenerate = engine::FindDegenerateGeometry(mechanism);
-  std::optional<Reproduction> reproduced;
-  if (row) reproduced = Compare(*row, poc, verified, schemes);
+  const engine::NumericResult* verified = analysis.numeric ? &*analysis.numeric : nullptr;
+  std::optional<engine::SummaryPart> differs;
+  if (row) differs = engine::FirstDifference(analysis.summary, row->mechanism.summary());
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["degenerate"] = DegenerateJson(degenerate);
@@ -159,8 +132,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
       out["catalogue"] = {{"db", options.db},
                           {"id", row->mechanism.id},
                           {"notation", row->display_notation},
-                          {"reproduced",
-                           reproduced->poc && reproduced->numeric && reproduced->actuation}};
+                          {"reproduced", !differs.has_value()}};
     }
     std::cout << out.dump(2) << "\n";
     return 0;
@@ -171,11 +143,9 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (row) {
     text += fmt::format("Catalogue {} row {}: {}; stored result {}\n", options.db,
                         row->mechanism.id, row->display_notation,
-                        !reproduced->poc       ? "NOT reproduced (POC result differs)"
-                        : !reproduced->numeric ? "NOT reproduced (numeric check differs)"
-                        : !reproduced->actuation
-                            ? "NOT reproduced (actuation schemes differ)"
-                            : "reproduced");
+                        differs ? fmt::format("NOT reproduced ({} differs)",
+                                              engine::SummaryPartName(*differs))
+                                : std::string("reproduced"));
   }
   std::cout << text;
   return 0;

@@ -92,9 +92,10 @@ Measured Measure(int threads) {
     enumerate::PipelineOptions pipeline;
     pipeline.threads = threads;
     pipeline.end = source.size();
-    pipeline.analysis.verify_mobile = verify;
+    using engine::RunWhen;
+    pipeline.analysis.numeric_check = verify ? RunWhen::kIfMobile : RunWhen::kNever;
     pipeline.analysis.finite_mobility = finite;
-    pipeline.analysis.actuation = actuation;
+    pipeline.analysis.actuation = actuation ? RunWhen::kIfMobile : RunWhen::kNever;
     const auto t0 = std::chrono::steady_clock::now();
     const auto summary = enumerate::RunPipeline(source, legs.table, *sink, pipeline);
     if (writer) {

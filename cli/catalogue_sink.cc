@@ -1,8 +1,6 @@
 // Catalogue rows from analysed items, and the committing writer stage.
 #include "cli/catalogue_sink.h"
 
-#include <algorithm>
-
 #include <nlohmann/json.hpp>
 
 #include "catalog/row_codec.h"
@@ -39,38 +37,7 @@ catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
   for (int l = 0; l < item.item.leg_count; ++l) row.legs.push_back(leg_ids[item.item.legs[l]]);
   row.base = item.item.base;
   row.platform = item.item.platform;
-  row.dof = item.dof;
-  row.t = item.t;
-  row.r = item.r;
-  for (int j = 0; j < item.loop_count; ++j) row.loop_xi.push_back(item.xi[j]);
-  row.status = item.status;
-  row.mobility.mobility_class = item.mobility_class;
-  row.mobility.instantaneous_dof = item.instantaneous_dof;
-  row.mobility.instantaneous_t = item.instantaneous_t;
-  row.mobility.instantaneous_r = item.instantaneous_r;
-  row.mobility.internal_dof = item.internal_dof;
-  row.mobility.pure = item.pure;
-  row.mobility.decided = item.finite_decided;
-  row.mobility.leaves_mode = item.leaves_mode;
-  row.mobility.keeps_relations = item.keeps_relations;
-  if (item.numeric_run) {
-    catalog::NumericRow numeric;
-    numeric.dof = item.numeric_dof;
-    numeric.t = item.numeric_t;
-    numeric.r = item.numeric_r;
-    numeric.full_cycle = item.full_cycle;
-    numeric.agrees = item.agrees;
-    numeric.compared = item.compared;
-    numeric.status = item.numeric_status;
-    row.numeric = numeric;
-  }
-  if (item.actuation_run) {
-    catalog::ActuationRow actuation;
-    actuation.decided = item.actuation_decided;
-    actuation.schemes = std::min(item.schemes, catalog::kMaxStoredSchemes);
-    actuation.best = item.best_scheme;
-    row.actuation = actuation;
-  }
+  row.summary() = item.summary;
   return row;
 }
 

@@ -11,13 +11,19 @@
 #include "engine/error.h"
 #include "engine/animation_poses.h"
 #include "engine/mechanism_geometry.h"
-#include "engine/mobility.h"
+#include "engine/mechanism_analysis.h"
 
 namespace pocsynth::cli {
 
 DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
   const engine::Mechanism mechanism(spec);
-  const engine::PocResult poc = engine::AnalyzePoc(mechanism);
+  // The caption's POC: the one analysis, without the parts a picture omits.
+  engine::AnalysisOptions analysis;
+  analysis.name_directions = true;
+  analysis.numeric_check = engine::RunWhen::kNever;
+  analysis.actuation = engine::RunWhen::kNever;
+  analysis.degeneracy = engine::RunWhen::kNever;
+  const engine::PocResult poc = engine::AnalyseMechanism(mechanism, analysis).poc;
   const engine::Realisation realisation = engine::DisplayRealisation(mechanism);
   std::vector<engine::MechanismGeometry> frames = {engine::PlaceAt(mechanism, realisation)};
   std::string note;

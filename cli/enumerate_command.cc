@@ -244,8 +244,10 @@ int Enumerate(const EnumerateOptions& options) {
   // The resume point is an absolute item index (of the whole job).
   pipeline.begin = std::max(range.begin, static_cast<std::uint64_t>(writer.resume_point()));
   pipeline.end = range.end;
-  pipeline.analysis.verify_mobile = options.verify == "mobile";
-  pipeline.analysis.verify_all = options.verify == "all";
+  using engine::RunWhen;
+  pipeline.analysis.numeric_check = options.verify == "all"      ? RunWhen::kAlways
+                                    : options.verify == "mobile" ? RunWhen::kIfMobile
+                                                                 : RunWhen::kNever;
   pipeline.stop = &g_interrupted;
   Progress progress(range.end - range.begin, pipeline.begin - range.begin);
   pipeline.progress = [&progress](std::uint64_t done) { progress.Update(done); };

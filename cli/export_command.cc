@@ -9,7 +9,7 @@
 #include "cli/drawing_caption.h"
 #include "engine/actuation.h"
 #include "engine/error.h"
-#include "engine/mobility.h"
+#include "engine/mechanism_analysis.h"
 #include "engine/mechanism_geometry.h"
 #include "mjcf/mjcf_model.h"
 
@@ -25,10 +25,11 @@ int RunExport(const ExportOptions& options) {
       mechanism.name().empty() ? NotationOf(mechanism) : mechanism.name();
   // Motors on the best actuation scheme (a topological fact: decided on the
   // POC route's realisation, valid for the drawn one too).
-  const engine::Realisation generic = engine::RealiseGeometry(mechanism, engine::kDefaultPocSeed);
-  const engine::PocResult poc = engine::AnalyzePoc(mechanism, generic, /*name_directions=*/false);
-  const engine::ActuationSchemes schemes =
-      engine::ActuationAnalysis(mechanism, generic, poc).Schemes(1);
+  engine::AnalysisOptions analysis;
+  analysis.numeric_check = engine::RunWhen::kNever;
+  analysis.actuation = engine::RunWhen::kAlways;
+  analysis.degeneracy = engine::RunWhen::kNever;
+  const engine::ActuationSchemes schemes = *engine::AnalyseMechanism(mechanism, analysis).schemes;
   if (!schemes.schemes.empty()) mjcf_options.actuated = schemes.schemes.front();
   const std::string xml = mjcf::MjcfModel(mechanism, realisation, mjcf_options);
   std::ofstream file(options.out, std::ios::binary);

@@ -8,12 +8,14 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "catalog/catalogue_reader.h"
 #include "catalog/motion_label.h"
 #include "cli/enumerate_command.h"
 #include "engine/actuation.h"
+#include "engine/degenerate_geometry.h"
 #include "engine/engine_agreement.h"
 #include "engine/error.h"
 #include "engine/finite_mobility.h"
@@ -131,6 +133,13 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                       {"verdict", engine::VerdictText(verdict)}};
   }
   out["actuation"] = ActuationJsonOf(m);
+  const engine::UnlistedReason listing = m.Listing();
+  out["listed"] = listing == engine::UnlistedReason::kListed;
+  out["unlisted_reason"] = listing == engine::UnlistedReason::kListed
+                               ? nlohmann::json(nullptr)
+                               : nlohmann::json(engine::UnlistedReasonName(listing));
+  out["degeneracy"] = m.degeneracy ? nlohmann::json(engine::DegeneracyKindNames(m.degeneracy->kinds))
+                                   : nlohmann::json(nullptr);
   return out;
 }
 
@@ -206,8 +215,7 @@ catalog::Filter FilterOf(const QueryOptions& options) {
   }
   filter.base = PresetOption(options.base, "--base");
   filter.platform = PresetOption(options.platform, "--platform");
-  filter.mobile_only = !options.all;
-  filter.regular_only = !options.all;
+  filter.listed_only = !options.all;
   filter.pure_only = options.pure;
   if (!options.actuated.empty()) {
     if (options.actuated != "base" && options.actuated != "any") {
@@ -219,7 +227,6 @@ catalog::Filter FilterOf(const QueryOptions& options) {
     filter.actuated_base = options.actuated == "base";
     filter.actuated_any = true;
   }
-  filter.hide_degenerate = !options.all;
   if (options.limit) filter.limit = *options.limit;
   return filter;
 }
@@ -229,7 +236,7 @@ void PrintCsvHeader(bool types) {
             << "id,legs,joints,dof,t,r,label,base,platform,notation,loops,numeric_dof,"
                "numeric_t,numeric_r,full_cycle,agrees,mobility_class,instantaneous_dof,"
                "instantaneous_t,instantaneous_r,internal_dof,pure,actuation_status,schemes,"
-               "best_scheme,base_actuated\n";
+               "best_scheme,base_actuated,listed,unlisted_reason,degeneracy\n";
 }
 
 void PrintCsvRow(const catalog::CatalogueEntry& e) {
@@ -253,8 +260,19 @@ void PrintCsvRow(const catalog::CatalogueEntry& e) {
                            mobility.instantaneous_dof, mobility.instantaneous_t,
                            mobility.instantaneous_r, mobility.internal_dof, mobility.pure ? 1 : 0);
   const RowActuation a = RowActuationOf(m);
-  std::cout << fmt::format("{},{},{},{}\n", a.status, a.decided ? std::to_string(a.schemes) : "",
+  std::cout << fmt::format("{},{},{},{},", a.status, a.decided ? std::to_string(a.schemes) : "",
                            a.best, a.schemes > 0 ? (a.base_mounted ? "1" : "0") : "");
+  // The listing as the view's listed, unlisted_reason and degeneracy write it.
+  const engine::UnlistedReason listing = m.Listing();
+  const bool listed = listing == engine::UnlistedReason::kListed;
+  std::string degeneracy;
+  if (m.degeneracy) {
+    degeneracy = m.degeneracy->any()
+                     ? fmt::format("{}", fmt::join(engine::DegeneracyKindNames(m.degeneracy->kinds), ", "))
+                     : "none";
+  }
+  std::cout << fmt::format("{},{},{}\n", listed ? 1 : 0,
+                           listed ? "" : engine::UnlistedReasonName(listing), CsvField(degeneracy));
 }
 
 std::string TextRow(const catalog::CatalogueEntry& e) {

@@ -26,6 +26,8 @@ add_library(pocsynth_engine
   screw_check.cc
   degenerate_geometry.cc
   mechanism_notation.cc
+  mechanism_summary.cc
+  mechanism_analysis.cc
   arrangement_directions.cc
   mechanism_geometry.cc
   animation_poses.cc

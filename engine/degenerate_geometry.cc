@@ -171,6 +171,14 @@ const char* DegeneracyKindName(DegeneracyKind kind) {
   return "?";
 }
 
+std::vector<std::string> DegeneracyKindNames(std::uint8_t kinds) {
+  std::vector<std::string> names;
+  for (int k = 0; k < kDegeneracyKinds; ++k) {
+    if ((kinds >> k) & 1) names.emplace_back(DegeneracyKindName(static_cast<DegeneracyKind>(k)));
+  }
+  return names;
+}
+
 DegenerateGeometry FindDegenerateGeometry(const Mechanism& mechanism, std::uint64_t seed) {
   DegenerateGeometry out;
   FindCoaxialJoints(mechanism, out.found);

@@ -22,20 +22,26 @@ inline constexpr double kIdleRateTolerance = 1e-8;
 /// Seed of the realisation on which idle joints are found.
 inline constexpr std::uint64_t kDefaultDegeneracySeed = 0xde9e;
 
+/// The values are stored (a catalogue row's degeneracy bits, bit k = kind k):
+/// append new kinds, never renumber.
 enum class DegeneracyKind : std::uint8_t {
   /// Revolute joints of different legs on one line: the arrangement made
   /// them coaxial (`base parallel, platform concurrent` of R||R||R).
-  kCoaxialJoints,
+  kCoaxialJoints = 0,
   /// S or U centres (two or three neighbouring revolute joints of one leg
   /// through one point, not the whole leg) of different legs at one point.
-  kCoincidentCentres,
+  kCoincidentCentres = 1,
   /// A leg whose every joint is prismatic.
-  kPrismaticLeg,
+  kPrismaticLeg = 2,
   /// Joints whose rate is zero in every motion of the mechanism.
-  kIdleJoints,
+  kIdleJoints = 3,
 };
+inline constexpr int kDegeneracyKinds = 4;
 /// "coaxial-joints", "coincident-centres", "prismatic-leg", "idle-joints".
 const char* DegeneracyKindName(DegeneracyKind kind);
+/// The names of the kinds in a mask (bit k = kind k), in kind order:
+/// {"coaxial-joints", "idle-joints"}; empty for 0.
+std::vector<std::string> DegeneracyKindNames(std::uint8_t kinds);
 
 struct Degeneracy {
   DegeneracyKind kind = DegeneracyKind::kCoaxialJoints;

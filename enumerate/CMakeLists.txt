@@ -8,7 +8,7 @@ add_library(pocsynth_enumerate
   leg_keeping.cc
   shard_plan.cc
   mechanism_source.cc
-  mechanism_analysis.cc
+  item_analysis.cc
   pipeline.cc
 )
 target_include_directories(pocsynth_enumerate PUBLIC ${PROJECT_SOURCE_DIR})

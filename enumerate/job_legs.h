@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "enumerate/leg_generator.h"
-#include "enumerate/mechanism_analysis.h"
+#include "enumerate/item_analysis.h"
 
 namespace pocsynth::enumerate {
 

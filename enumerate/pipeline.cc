@@ -49,13 +49,15 @@ class Deduplicator {
         continue;
       }
       ++summary.stored;
-      ++summary.by_class[static_cast<int>(item.mobility_class)];
-      summary.mobile += item.dof > 0;
-      summary.verified += item.numeric_run;
-      if (item.actuation_run) {
-        summary.actuation_undecided += !item.actuation_decided;
-        summary.actuated += item.schemes > 0;
-        summary.base_actuated += item.schemes > 0 && engine::IsBaseMounted(item.best_scheme);
+      const engine::MechanismSummary& m = item.summary;
+      ++summary.by_class[static_cast<int>(m.mobility.mobility_class)];
+      summary.mobile += m.dof > 0;
+      summary.verified += m.numeric.has_value();
+      if (m.actuation) {
+        summary.actuation_undecided += !m.actuation->decided;
+        summary.actuated += m.actuation->schemes > 0;
+        summary.base_actuated +=
+            m.actuation->schemes > 0 && engine::IsBaseMounted(m.actuation->best);
       }
       kept.push_back(std::move(item));
     }

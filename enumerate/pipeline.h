@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "enumerate/mechanism_analysis.h"
+#include "enumerate/item_analysis.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/work_item.h"
 

@@ -1,8 +1,12 @@
--- pocsynth catalogue schema, version 4 (documented in schema/README.md).
+-- pocsynth catalogue schema, version 5 (documented in schema/README.md).
 -- Version 2: dof, t, r, label and the query key hold the finite mobility
 -- (design.md section 7); the column motion holds its class and the
 -- first-order figures. Version 3: the column actuation holds the valid
--- actuation schemes (issue 13). An older catalogue is refused, never misread.
+-- actuation schemes. Version 4: the operation mode of the declared relations
+-- (motion bits 19-20). Version 5: the degenerate geometry of every mobile row
+-- (motion bits 21-25), so that the default listing (the view column listed)
+-- is decided when the row is written. An older catalogue is refused, never
+-- misread.
 --
 -- This file is embedded in the program at build time and executed as one
 -- script on a new catalogue; every statement is idempotent (IF NOT EXISTS,
@@ -15,7 +19,7 @@ CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
   value NOT NULL
 ) WITHOUT ROWID;
-INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 4);
+INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 5);
 
 -- Base/platform arrangement presets (mechanism-format.md section 4); the id
 -- is the value stored in mechanisms.code.
@@ -52,6 +56,17 @@ CREATE TABLE IF NOT EXISTS mobility_classes (
 );
 INSERT OR IGNORE INTO mobility_classes (id, name) VALUES
   (0, 'regular'), (1, 'shaky'), (2, 'singular');
+
+-- Degenerate geometry a designer would not build (engine/degenerate_geometry.h):
+-- joints of different legs on one line, S/U centres of different legs at one
+-- point, a leg of prismatic joints only, joints that never move.
+CREATE TABLE IF NOT EXISTS degeneracy_kinds (
+  id   INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE
+);
+INSERT OR IGNORE INTO degeneracy_kinds (id, name) VALUES
+  (0, 'coaxial-joints'), (1, 'coincident-centres'), (2, 'prismatic-leg'),
+  (3, 'idle-joints');
 
 -- The driven joints of one leg in the compact scheme form: mask bit j is
 -- joint j + 1; "1", "1+3", "-" for none. The views write a best scheme leg
@@ -143,6 +158,10 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --                               can leave at this configuration (v4)
 --   bit  20     breaks relations  no motion keeps the declared relations: the
 --                               figures are the mechanism's motion (v4)
+--   bit  21     degeneracy checked  degenerate geometry was looked for: every
+--                               row with finite dof > 0 (v5)
+--   bits 22-25  degeneracy      the kinds found, bit 22 + k = degeneracy_kinds
+--                               id k (0 when none, or not checked) (v5)
 --
 -- actuation, the valid actuation schemes (engine/actuation.h): NULL when not
 -- checked (checked with the numeric check, so never with --verify none);
@@ -239,6 +258,18 @@ SELECT id, leg_ref,
   1 - ((motion >> 18) & 1) AS finite_decided,
   (motion >> 19) & 1 AS leaves_mode,
   1 - ((motion >> 20) & 1) AS keeps_relations,
+  (motion >> 21) & 1 AS degeneracy_checked,
+  -- The kinds of degenerate geometry found as a mask (bit k = degeneracy_kinds
+  -- id k); NULL when not looked for (rigid rows).
+  CASE WHEN (motion >> 21) & 1 THEN (motion >> 22) & 15 END AS degeneracy,
+  -- The default listing of `pocsynth query`: mobile (finite dof > 0),
+  -- decided, regular, free of degenerate geometry; unlisted_reason is the
+  -- first of these that fails (engine::MechanismSummary::Listing).
+  CASE WHEN (code >> 13) & 31 = 0 THEN 'rigid'
+       WHEN (motion >> 18) & 1 THEN 'undecided'
+       WHEN motion & 3 <> 0 THEN 'not-regular'
+       WHEN (motion >> 22) & 15 <> 0 THEN 'degenerate'
+  END AS unlisted_reason,
   CASE WHEN actuation IS NULL THEN 'not checked'
        WHEN actuation & 1 THEN 'undecided' ELSE 'decided' END AS actuation_status,
   CASE WHEN actuation & 1 = 0 THEN
@@ -315,7 +346,14 @@ SELECT m.id,
          || CASE WHEN m.k > 5 THEN '/' || (SELECT text FROM scheme_legs
               WHERE mask = (m.best_scheme_mask >> 30) & 63) ELSE '' END
        END AS best_scheme,
-       m.base_actuated
+       m.base_actuated,
+       m.unlisted_reason IS NULL AS listed, m.unlisted_reason,
+       -- The degenerate geometry found, "coaxial-joints, idle-joints"; 'none',
+       -- or NULL where it was not looked for (rigid rows).
+       CASE WHEN m.degeneracy = 0 THEN 'none' WHEN m.degeneracy > 0 THEN
+         (SELECT group_concat(name, ', ') FROM
+            (SELECT name FROM degeneracy_kinds WHERE (m.degeneracy >> id) & 1 ORDER BY id))
+       END AS degeneracy
 FROM mechanisms_unpacked AS m
 LEFT JOIN legs AS l ON l.id = m.leg_ref
 LEFT JOIN leg_sets AS s ON s.id = -m.leg_ref

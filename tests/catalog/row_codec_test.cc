@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <optional>
 #include <random>
 #include <string>
@@ -12,6 +13,7 @@
 #include "catalog/database.h"
 #include "catalog/schema.h"
 #include "catalog/statement.h"
+#include "engine/degenerate_geometry.h"
 #include "engine/error.h"
 #include "tests/catalog/catalogue_fixtures.h"
 
@@ -291,6 +293,62 @@ TEST(CatalogRowCodec, UndecidedFiniteMobilityAndModesRoundTripAndTheViewShowsThe
     EXPECT_EQ(select.ColumnInt(1), leaves[i] ? 1 : 0);
     EXPECT_EQ(select.ColumnInt(2), keeps[i] ? 1 : 0);
   }
+}
+
+TEST(CatalogRowCodec, DegeneracyRoundTripsAndTheViewListsAsTheSummaryDoes) {
+  // Every combination of the fields the listing reads: dof 0 or not, decided,
+  // the three classes, degeneracy not looked for, none, or each mask. The
+  // view's listed and unlisted_reason must be engine::MechanismSummary::
+  // Listing's, and its degeneracy the kind names of the mask.
+  Database db(":memory:");
+  ApplySchema(db);
+  Statement insert(db, "INSERT INTO mechanisms (id, leg_ref, code, motion) VALUES (?1, 1, ?2, ?3)");
+  Statement select(db,
+                   "SELECT listed, unlisted_reason, degeneracy FROM mechanisms_readable "
+                   "WHERE id = ?1");
+  std::mt19937 random(55);
+  int id = 0;
+  int listed = 0;
+  for (int dof : {0, 2}) {
+    for (bool decided : {true, false}) {
+      for (int mobility_class = 0; mobility_class < 3; ++mobility_class) {
+        for (int kinds = -1; kinds < 16; ++kinds) {
+          MechanismRow row = RandomRow(random);
+          row.dof = dof;
+          row.mobility.instantaneous_dof = std::max(dof, row.mobility.instantaneous_dof);
+          row.mobility.decided = decided;
+          row.mobility.mobility_class = static_cast<MobilityClass>(mobility_class);
+          if (kinds >= 0) row.degeneracy = DegeneracyRow{static_cast<std::uint8_t>(kinds)};
+          MechanismRow back = row;
+          back.degeneracy.reset();
+          UnpackMotionCode(PackMotionCode(row), back);
+          ASSERT_EQ(back.degeneracy, row.degeneracy) << "kinds " << kinds;
+          insert.Bind(1, ++id)
+              .Bind(2, PackMechanismCode(row, row.joints))
+              .Bind(3, PackMotionCode(row))
+              .Run();
+          select.Bind(1, id);
+          ASSERT_TRUE(select.Step());
+          const engine::UnlistedReason reason = row.Listing();
+          EXPECT_EQ(select.ColumnInt(0), reason == engine::UnlistedReason::kListed ? 1 : 0);
+          EXPECT_EQ(select.ColumnOptionalText(1).value_or("listed"),
+                    engine::UnlistedReasonName(reason));
+          std::string names;
+          for (const std::string& name : engine::DegeneracyKindNames(static_cast<std::uint8_t>(
+                   kinds < 0 ? 0 : kinds))) {
+            names += (names.empty() ? "" : ", ") + name;
+          }
+          EXPECT_EQ(select.ColumnOptionalText(2).value_or("NULL"),
+                    kinds < 0 ? "NULL" : kinds == 0 ? "none" : names)
+              << kinds;
+          select.Reset();
+          listed += reason == engine::UnlistedReason::kListed;
+        }
+      }
+    }
+  }
+  // Listed: dof 2, decided, regular, and degeneracy not looked for or none.
+  EXPECT_EQ(listed, 2);
 }
 
 TEST(CatalogRowCodec, ATypicalActuationFitsInThreeBytes) {

@@ -19,6 +19,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "catalog/database.h"
+#include "catalog/statement.h"
 #include "engine/chain_notation.h"
 #include "engine/leg_closure.h"
 #include "engine/mechanism.h"
@@ -127,6 +129,36 @@ TEST_F(QueryFiltersTest, DefaultListsOnlyMobileRowsFreeOfDegenerateGeometry) {
   const nlohmann::json* planar = Row("3-R||R||R, platform parallel");
   ASSERT_NE(planar, nullptr);
   EXPECT_EQ(Ids(shown).count((*planar)["id"].get<std::int64_t>()), 1u);
+}
+
+TEST_F(QueryFiltersTest, TheViewsListedColumnIsTheDefaultListing) {
+  // Plain SQL reproduces `query`: for each target motion, the rows of the
+  // view with listed = 1 are the rows the default query lists, and every
+  // row's JSON listed says whether the default listing has it.
+  catalog::Database db(Db(), catalog::Database::Mode::kReadOnly);
+  for (const std::string motion : {"3T", "3R", "1T2R", "2T1R", "3T1R"}) {
+    catalog::Statement select(db,
+                              "SELECT id FROM mechanisms_readable WHERE listed AND label = ?1 AND "
+                              "legs = 3 ORDER BY id");
+    select.Bind(1, std::string_view(motion));
+    std::set<std::int64_t> by_sql;
+    while (select.Step()) by_sql.insert(select.ColumnInt64(0));
+    EXPECT_EQ(by_sql, Ids(Query("--poc " + motion + " --legs 3"))) << motion;
+  }
+  const std::set<std::int64_t> shown = Ids(Query(""));
+  std::map<std::string, int> reasons;
+  for (const auto& row : *all_) {
+    const bool listed = row["listed"].get<bool>();
+    EXPECT_EQ(listed, shown.count(row["id"].get<std::int64_t>()) == 1) << row["notation"];
+    EXPECT_EQ(listed, row["unlisted_reason"].is_null()) << row["notation"];
+    if (!listed) ++reasons[row["unlisted_reason"].get<std::string>()];
+    // Degenerate geometry is looked for on every mobile row, and only there.
+    EXPECT_EQ(row["degeneracy"].is_null(), row["dof"].get<int>() == 0) << row["notation"];
+  }
+  // Each reason hides some rows of this catalogue.
+  for (const char* reason : {"rigid", "undecided", "not-regular", "degenerate"}) {
+    EXPECT_GT(reasons[reason], 0) << reason;
+  }
 }
 
 TEST_F(QueryFiltersTest, DefaultHidesRowsThatAreNotRegular) {

@@ -14,7 +14,7 @@
 #include "engine/mechanism.h"
 #include "engine/mobility.h"
 #include "enumerate/job_legs.h"
-#include "enumerate/mechanism_analysis.h"
+#include "enumerate/item_analysis.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/work_item.h"
 
@@ -123,7 +123,7 @@ TEST(JobLegs, EachLegIsClosedOnceBetweenGenerationAndAnalysis) {
   for (std::uint64_t index = 0; index < source.size() && index < 3000; index += 7) {
     const AnalysedItem item = AnalyseItem(source.At(index), table, AnalysisOptions{});
     analysed += item.outcome == Outcome::kAnalysed;
-    verified += item.numeric_run;
+    verified += item.summary.numeric.has_value();
   }
   EXPECT_GT(analysed, 100);
   EXPECT_GT(verified, 10);

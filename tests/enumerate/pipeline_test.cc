@@ -33,7 +33,7 @@ class RecordingSink : public BatchSink {
   void WriteBatch(const std::vector<AnalysedItem>& items, std::uint64_t begin,
                   std::uint64_t end) override {
     EXPECT_EQ(begin, resume_point);
-    for (const auto& item : items) rows.push_back({item.item.index, item.dof, item.t, item.r});
+    for (const auto& item : items) rows.push_back({item.item.index, item.summary.dof, item.summary.t, item.summary.r});
     resume_point = end;
   }
   std::vector<Row> rows;
@@ -49,7 +49,7 @@ TEST(Pipeline, SameRowsWithOneAndTwoThreads) {
   PipelineOptions options;
   options.end = source.size();
   options.batch_items = 2 * kGroupAlignment;
-  options.analysis.verify_mobile = false;
+  options.analysis.numeric_check = engine::RunWhen::kNever;
   RecordingSink one, two;
   options.threads = 1;
   const PipelineSummary s1 = RunPipeline(source, table, one, options);
@@ -70,7 +70,7 @@ TEST(Pipeline, ResumeFromABatchBoundaryEqualsAnUninterruptedRun) {
   options.threads = 2;
   options.end = source.size();
   options.batch_items = kGroupAlignment;
-  options.analysis.verify_mobile = false;
+  options.analysis.numeric_check = engine::RunWhen::kNever;
   RecordingSink whole;
   RunPipeline(source, table, whole, options);
   RecordingSink resumed;
@@ -87,7 +87,7 @@ TEST(Pipeline, FindsTheThreeRrcAsThreeT) {
   const SymmetricSource source(table.summaries, 3, 3);
   PipelineOptions options;
   options.end = source.size();
-  options.analysis.verify_mobile = false;
+  options.analysis.numeric_check = engine::RunWhen::kNever;
   RecordingSink sink;
   RunPipeline(source, table, sink, options);
   bool found = false;
@@ -109,7 +109,7 @@ TEST(TargetSource, FindsTheTriceptStructure) {
   const TargetSource source(table.summaries, 4, 4, 1, 2);
   PipelineOptions options;
   options.end = source.size();
-  options.analysis.verify_mobile = true;
+  options.analysis.numeric_check = engine::RunWhen::kIfMobile;
   RecordingSink sink;
   RunPipeline(source, table, sink, options);
   bool tricept = false;

@@ -1,12 +1,10 @@
-// One candidate: closure, POC engine, numeric check; errors become outcomes.
-#include "enumerate/mechanism_analysis.h"
+// One candidate: its mechanism, the analysis sequence; errors become outcomes.
+#include "enumerate/item_analysis.h"
 
 #include <optional>
 
 #include <oneapi/tbb/parallel_for.h>
 
-#include "engine/actuation.h"
-#include "engine/engine_agreement.h"
 #include "engine/error.h"
 #include "engine/mechanism.h"
 
@@ -68,49 +66,8 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
   try {
     const engine::Mechanism mechanism = MechanismOf(item, table);
     out.closure_signature = ClosureSignature(mechanism);
-    const engine::Realisation geometry =
-        engine::RealiseGeometry(mechanism, engine::kDefaultPocSeed);
-    const engine::PocResult poc =
-        engine::AnalyzePoc(mechanism, geometry, /*name_directions=*/false, options.finite_mobility);
+    out.summary = engine::AnalyseMechanism(mechanism, options).summary;
     out.outcome = Outcome::kAnalysed;
-    out.dof = poc.dof;
-    out.t = poc.t;
-    out.r = poc.r;
-    out.loop_count = static_cast<int>(poc.loops.size());
-    for (std::size_t j = 0; j < poc.loops.size(); ++j) {
-      out.xi[j] = static_cast<std::uint8_t>(poc.loops[j].xi());
-    }
-    out.overconstraints = poc.overconstraints;
-    out.status = poc.status;
-    out.mobility_class = poc.mobility.mobility_class;
-    out.instantaneous_dof = poc.mobility.instantaneous_dof;
-    out.instantaneous_t = poc.mobility.instantaneous_t;
-    out.instantaneous_r = poc.mobility.instantaneous_r;
-    out.internal_dof = poc.mobility.internal_dof;
-    out.pure = poc.mobility.pure;
-    out.finite_decided = poc.mobility.decided;
-    out.leaves_mode = poc.mobility.leaves_mode;
-    out.keeps_relations = poc.mobility.keeps_relations;
-    // Mobile at first order: a shaky structure is checked as well.
-    if (options.verify_all || (options.verify_mobile && poc.mobility.instantaneous_dof > 0)) {
-      const engine::NumericResult numeric = engine::CheckNumerically(mechanism);
-      out.numeric_run = true;
-      out.numeric_dof = numeric.dof;
-      out.numeric_t = numeric.t;
-      out.numeric_r = numeric.r;
-      out.full_cycle = numeric.full_cycle;
-      out.numeric_status = numeric.status;
-      out.agrees = engine::EnginesAgree(poc, numeric);
-      out.compared = engine::EnginesComparable(poc, numeric);
-      // Which joints can drive it: the count and the best scheme only.
-      if (!options.actuation) return out;
-      const engine::ActuationSchemes schemes =
-          engine::ActuationAnalysis(mechanism, geometry, poc).Schemes(1);
-      out.actuation_run = true;
-      out.actuation_decided = schemes.decided;
-      out.schemes = schemes.count;
-      if (!schemes.schemes.empty()) out.best_scheme = engine::PackScheme(schemes.schemes.front());
-    }
   } catch (const InvalidMechanism&) {
     out.outcome = Outcome::kInvalid;
   }

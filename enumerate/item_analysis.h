@@ -1,0 +1,60 @@
+// The parallel stage of an enumeration: one candidate through the analysis
+// sequence (engine::AnalyseMechanism). Pure: same item, same result.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/closed_leg.h"
+#include "engine/mechanism.h"
+#include "engine/mechanism_analysis.h"
+#include "engine/mechanism_summary.h"
+#include "engine/topology.h"
+#include "enumerate/leg_generator.h"
+#include "enumerate/mechanism_source.h"
+#include "enumerate/work_item.h"
+
+namespace pocsynth::enumerate {
+
+/// The legs of a job, each closed once (engine::ClosedLeg: a mechanism is
+/// built from references to them and closes only its arrangements), with
+/// their summaries for the sources. Shared read-only by every thread.
+struct LegTable {
+  std::vector<engine::ClosedLeg> legs;
+  std::vector<LegSummary> summaries;
+};
+
+/// The table of checked legs: each closed once (engine::CloseLegOnce, in
+/// parallel) with the own POC its check found (no leg is analysed again).
+LegTable LegTableOf(const std::vector<GeneratedLeg>& legs);
+
+/// The enumerator's analysis of each item: engine::AnalyseMechanism's
+/// options (numeric check on mobile rows by default, `--verify`).
+using engine::AnalysisOptions;
+
+enum class Outcome : std::uint8_t {
+  kAnalysed,
+  kInvalid,  ///< the presets contradict the legs, or no geometry exists
+  kEmpty,    ///< the index holds no candidate
+};
+
+struct AnalysedItem {
+  WorkItem item;
+  Outcome outcome = Outcome::kEmpty;
+  /// Hash of the mechanism's full closure (every pair's display code): equal
+  /// within a group means the same mechanism.
+  std::uint64_t closure_signature = 0;
+  /// What the row stores (kAnalysed only).
+  engine::MechanismSummary summary;
+};
+
+/// The mechanism of an item: references to its legs in the table (which
+/// must outlive it), and its presets.
+engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table);
+
+AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
+                         const AnalysisOptions& options);
+
+}  // namespace pocsynth::enumerate
