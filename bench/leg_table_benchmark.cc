@@ -1,6 +1,6 @@
 // The leg table of a job (enumerate/job_legs): built from the checked legs,
-// with no leg closed or analysed again, against the work the table did
-// before issue 12 (per leg: its POC by AnalyzePoc of a one-leg mechanism,
+// with no leg closed or analysed again, against a table that analyses each
+// leg again (per leg: its POC by AnalyzePoc of a one-leg mechanism,
 // which closes and realises the leg again, and the canonical chain's
 // closure). The ratio of the two rates is the gain of checking once.
 #include <vector>

@@ -135,7 +135,7 @@ void AddMotionTerms(const Filter& filter, Terms& terms) {
 }
 
 /// The default listing (engine::MechanismSummary::Listing; the view's
-/// unlisted_reason IS NULL): finite dof > 0, and no bit of the undecided
+/// hidden_reason IS NULL): finite dof > 0, and no bit of the undecided
 /// flag, the mobility class or the degeneracy kinds set.
 std::string ListedSql() {
   namespace bits = motion_bits;

@@ -36,7 +36,7 @@ static_assert(static_cast<int>(engine::ArrangementPreset::kGeneral) == 0 &&
 /// of the tables, so a batch larger than the cache just reaches the WAL
 /// early. Small on purpose: a short run fills little of it and a long run
 /// all of it, so the cache size is what a long run adds to peak memory
-/// (issue 5: 8 MiB gave 1.39x the peak RSS of a run 10x shorter, 1 MiB 1.13x).
+/// (measured: 8 MiB gave 1.39x the peak RSS of a run 10x shorter, 1 MiB 1.13x).
 constexpr int kCacheKibibytes = 1024;
 /// Page cache while FinishRun builds the query index. SQLite sizes the
 /// sorter's in-memory runs by the cache: measured on 1 M rows, 2 MiB builds

@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "catalog/catalogue_reader.h"
-#include "catalog/entry_mechanism.h"
 #include "cli/actuation_report.h"
 #include "cli/analysis_report.h"
 #include "cli/degenerate_report.h"
+#include "cli/mechanism_input.h"
 #include "engine/actuation.h"
 #include "engine/degenerate_geometry.h"
 #include "engine/engine_agreement.h"
@@ -33,73 +33,26 @@ namespace pocsynth::cli {
 
 namespace {
 
-int SourceCount(const AnalyzeOptions& options) {
-  return (options.file.empty() ? 0 : 1) + (options.legs.empty() ? 0 : 1) +
-         (options.mechanism.empty() ? 0 : 1) + (options.db.empty() && !options.id ? 0 : 1);
-}
-
-engine::MechanismSpec SpecFromOptions(const AnalyzeOptions& options,
-                                      std::optional<catalog::CatalogueEntry>& row) {
-  if (SourceCount(options) > 1) {
-    throw InvalidMechanism(
-        "analyze: give one of FILE, --leg, --mechanism or --db with --id, not several");
-  }
-  if (!options.file.empty()) return engine::ReadMechanismFile(options.file);
-  if (!options.mechanism.empty()) {
-    engine::MechanismSpec spec = engine::ParseMechanismNotation(options.mechanism);
-    spec.name = options.name;
-    return spec;
-  }
-  if (!options.db.empty() || options.id) {
-    if (options.db.empty() || !options.id) {
-      throw InvalidMechanism("analyze: --db and --id go together (a catalogue and a row id)");
-    }
-    if (!std::filesystem::exists(options.db)) {
-      throw Error(fmt::format("analyze: {}: no such catalogue", options.db));
-    }
-    catalog::CatalogueReader reader(options.db);
-    row = reader.Entry(*options.id);
-    if (!row) throw Error(fmt::format("analyze: {}: no mechanism with id {}", options.db, *options.id));
-    return catalog::SpecOfEntry(*row);
-  }
-  if (options.legs.empty()) {
-    throw InvalidMechanism("analyze: give FILE, --leg, --mechanism or --db with --id");
-  }
-  // A query row pasted into --leg (cli-contract.md: "pasted into analyze
-  // --leg"): a leg count, '+' or a ", base"/", platform" part make it a
-  // mechanism notation; a chain starts with a letter and a matrix with '['.
-  const std::string& first = options.legs.front();
-  const bool notation = options.legs.size() == 1 && !first.empty() && first.front() != '[' &&
-                        (std::isdigit(static_cast<unsigned char>(first.front())) ||
-                         first.find_first_of(",+") != std::string::npos);
-  if (notation) {
-    if (options.leg_count_given || options.base != "general" || options.platform != "general") {
-      throw InvalidMechanism(
-          "analyze: --leg holds a whole mechanism notation; give its legs and presets there, "
-          "without --legs, --base or --platform");
-    }
-    engine::MechanismSpec spec = engine::ParseMechanismNotation(first);
-    spec.name = options.name;
-    return spec;
-  }
-  std::vector<std::string> chains = options.legs;
-  if (options.leg_count_given) {
-    if (options.leg_count < 1 || options.leg_count > engine::kMaxLegs) {
-      throw InvalidMechanism(fmt::format("analyze: --legs must be 1..{}", engine::kMaxLegs));
-    }
-    if (chains.size() != 1) {
-      throw InvalidMechanism("analyze: --legs N repeats one --leg; with several --leg, omit it");
-    }
-    chains.assign(options.leg_count, chains[0]);
-  }
-  return engine::SpecFromTexts(chains, options.base, options.platform, options.name);
+MechanismInput InputOf(const AnalyzeOptions& options) {
+  MechanismInput input;
+  input.file = options.file;
+  input.legs = options.legs;
+  if (options.leg_count_given) input.leg_count = options.leg_count;
+  input.base = options.base;
+  input.platform = options.platform;
+  input.name = options.name;
+  input.notation = options.mechanism;
+  input.db = options.db;
+  input.id = options.id;
+  return input;
 }
 
 }  // namespace
 
 int RunAnalyze(const AnalyzeOptions& options) {
-  std::optional<catalog::CatalogueEntry> row;
-  const engine::Mechanism mechanism(SpecFromOptions(options, row));
+  ResolvedMechanism resolved = ResolveMechanism(InputOf(options), "analyze");
+  const std::optional<catalog::CatalogueEntry>& row = resolved.row;
+  const engine::Mechanism mechanism(std::move(resolved.spec));
   // Bad driven joints are refused before any analysis runs.
   std::optional<engine::DrivenJoints> driven;
   if (!options.actuated.empty()) driven = engine::ParseDrivenJoints(options.actuated, mechanism);

@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "catalog/notation.h"
 #include "engine/chain_notation.h"
 #include "engine/leg_closure.h"
+#include "engine/mechanism_notation.h"
 
 namespace pocsynth::cli {
 
@@ -21,19 +21,12 @@ std::string Directions(const std::vector<std::string>& refs) {
 }  // namespace
 
 std::string NotationOf(const engine::Mechanism& mechanism) {
-  // Legs with the same closed chain share an id, as catalogue legs do.
-  std::vector<catalog::LegRow> legs;
-  std::vector<std::string> seen;
+  std::vector<std::string> chains;
   for (int l = 0; l < mechanism.leg_count(); ++l) {
-    catalog::LegRow row;
-    row.chain = engine::PrintChain(engine::CloseLeg(mechanism.leg(l)));
-    const auto at = std::find(seen.begin(), seen.end(), row.chain);
-    row.id = at - seen.begin();
-    if (at == seen.end()) seen.push_back(row.chain);
-    legs.push_back(row);
+    chains.push_back(engine::PrintChain(engine::CloseLeg(mechanism.leg(l))));
   }
-  return catalog::MechanismNotation(legs, mechanism.base().preset,
-                                    mechanism.platform().preset);
+  return engine::FormatMechanismNotation(chains, mechanism.base().preset,
+                                         mechanism.platform().preset);
 }
 
 draw::Caption CaptionOf(const engine::Mechanism& mechanism, const engine::PocResult& poc,

@@ -221,7 +221,8 @@ int Enumerate(const EnumerateOptions& options) {
   catalog::CatalogueWriter writer(options.db, writer_options);
 
   const auto started = std::chrono::steady_clock::now();
-  const enumerate::JobLegs legs = enumerate::BuildJobLegs(options.max_joints, options.with_legs);
+  const enumerate::JobLegs legs =
+      enumerate::BuildJobLegs(options.max_joints, options.with_legs, job.threads);
   const std::vector<std::int64_t> leg_ids = AddJobLegs(writer, legs);
   writer.CommitBatch(writer.resume_point());
   const std::unique_ptr<enumerate::MechanismSource> source = SourceOf(job, legs);

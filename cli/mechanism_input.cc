@@ -1,4 +1,4 @@
-// Reading the mechanism of draw/export from one of four sources.
+// Reading the one mechanism of a command from one of four sources.
 #include "cli/mechanism_input.h"
 
 #include <cctype>
@@ -7,44 +7,81 @@
 #include <fmt/format.h>
 
 #include "catalog/catalogue_reader.h"
+#include "catalog/entry_mechanism.h"
 #include "engine/error.h"
 #include "engine/mechanism_json.h"
+#include "engine/mechanism_notation.h"
 
 namespace pocsynth::cli {
 
 namespace {
 
-std::string Trim(const std::string& text) {
-  const auto first = text.find_first_not_of(' ');
-  if (first == std::string::npos) return {};
-  return text.substr(first, text.find_last_not_of(' ') - first + 1);
+int SourceCount(const MechanismInput& input) {
+  return !input.file.empty() + !input.legs.empty() + !input.notation.empty() +
+         (!input.db.empty() || input.id.has_value());
 }
 
-engine::MechanismSpec SpecFromCatalogue(const std::string& db, std::int64_t id,
-                                        const std::string& command) {
-  if (!std::filesystem::exists(db)) {
-    throw Error(fmt::format("{}: {}: no such catalogue", command, db));
+// A query row pasted into --leg (cli-contract.md: "pasted into analyze
+// --leg"): a leg count, '+' or a ", base"/", platform" part make it a
+// mechanism notation; a chain starts with a letter and a matrix with '['.
+bool IsPastedNotation(const MechanismInput& input) {
+  const std::string& first = input.legs.front();
+  return input.legs.size() == 1 && !first.empty() && first.front() != '[' &&
+         (std::isdigit(static_cast<unsigned char>(first.front())) ||
+          first.find_first_of(",+") != std::string::npos);
+}
+
+engine::MechanismSpec SpecOfNotation(const std::string& notation, const std::string& name) {
+  engine::MechanismSpec spec = engine::ParseMechanismNotation(notation);
+  spec.name = name;
+  return spec;
+}
+
+ResolvedMechanism FromCatalogue(const MechanismInput& input, const std::string& command,
+                                SpecName name) {
+  if (input.db.empty() || !input.id) {
+    throw InvalidMechanism(
+        fmt::format("{}: --db and --id go together (a catalogue and a row id)", command));
   }
-  catalog::CatalogueReader reader(db);
-  catalog::Filter filter;
-  filter.order = catalog::Order::kId;
-  std::optional<engine::MechanismSpec> spec;
-  // A scan by id: the reader has no lookup of one row (yet).
-  reader.ForEach(filter, [&](const catalog::CatalogueEntry& entry) {
-    if (entry.mechanism.id == id) spec = SpecFromEntry(entry);
-  });
-  if (!spec) throw Error(fmt::format("{}: {}: no mechanism with id {}", command, db, id));
-  return *spec;
+  if (!std::filesystem::exists(input.db)) {
+    throw Error(fmt::format("{}: {}: no such catalogue", command, input.db));
+  }
+  catalog::CatalogueReader reader(input.db);
+  ResolvedMechanism out;
+  out.row = reader.Entry(*input.id);
+  if (!out.row) {
+    throw Error(fmt::format("{}: {}: no mechanism with id {}", command, input.db, *input.id));
+  }
+  out.spec = catalog::SpecOfEntry(*out.row);
+  if (name == SpecName::kNotation) out.spec.name = out.row->notation;
+  return out;
+}
+
+engine::MechanismSpec FromLegs(const MechanismInput& input, const std::string& command) {
+  if (IsPastedNotation(input)) {
+    if (input.leg_count || input.base != "general" || input.platform != "general") {
+      throw InvalidMechanism(fmt::format(
+          "{}: --leg holds a whole mechanism notation; give its legs and presets there, "
+          "without --legs, --base or --platform",
+          command));
+    }
+    return SpecOfNotation(input.legs.front(), input.name);
+  }
+  std::vector<std::string> chains = input.legs;
+  if (input.leg_count) {
+    if (*input.leg_count < 1 || *input.leg_count > engine::kMaxLegs) {
+      throw InvalidMechanism(fmt::format("{}: --legs must be 1..{}", command, engine::kMaxLegs));
+    }
+    if (chains.size() != 1) {
+      throw InvalidMechanism(
+          fmt::format("{}: --legs N repeats one --leg; with several --leg, omit it", command));
+    }
+    chains.assign(*input.leg_count, chains.front());
+  }
+  return engine::SpecFromTexts(chains, input.base, input.platform, input.name);
 }
 
 }  // namespace
-
-engine::MechanismSpec SpecFromEntry(const catalog::CatalogueEntry& entry) {
-  std::vector<std::string> matrices;
-  for (const catalog::LegRow& leg : entry.legs) matrices.push_back(leg.matrix);
-  return engine::SpecFromTexts(matrices, engine::PresetName(entry.mechanism.base),
-                               engine::PresetName(entry.mechanism.platform), entry.notation);
-}
 
 void AddMechanismInputOptions(CLI::App& command, MechanismInput& input) {
   command.add_option("file", input.file, "mechanism JSON file");
@@ -60,98 +97,32 @@ void AddMechanismInputOptions(CLI::App& command, MechanismInput& input) {
   command.add_option("--id", input.id, "catalogue row id, with --db");
 }
 
-engine::MechanismSpec SpecFromNotation(const std::string& notation) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = notation.find(',', start);
-    parts.push_back(Trim(notation.substr(start, comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  std::string base = "general", platform = "general";
-  for (std::size_t i = 1; i < parts.size(); ++i) {
-    const std::string& part = parts[i];
-    const auto space = part.find(' ');
-    const std::string key = part.substr(0, space);
-    const std::string value = space == std::string::npos ? "" : Trim(part.substr(space + 1));
-    if (key == "base") {
-      base = value;
-    } else if (key == "platform") {
-      platform = value;
-    } else {
-      throw InvalidMechanism(fmt::format(
-          "--mechanism, part {}: '{}' is not 'base PRESET' or 'platform PRESET'", i + 1, part));
-    }
-  }
-  std::vector<std::string> chains;
-  const std::string& legs = parts.front();
-  if (legs.empty()) throw InvalidMechanism("--mechanism: no legs before the first ','");
-  std::size_t digits = 0;
-  while (digits < legs.size() && std::isdigit(static_cast<unsigned char>(legs[digits]))) ++digits;
-  if (digits > 0 && digits < legs.size() && legs[digits] == '-') {
-    // "k-CHAIN": k copies (a chain starts with a joint letter, never a digit).
-    const int k = std::stoi(legs.substr(0, std::min<std::size_t>(digits, 3)));
-    if (digits > 2 || k < 1 || k > engine::kMaxLegs) {
-      throw InvalidMechanism(fmt::format("--mechanism: {} legs; 1..{} allowed",
-                                         legs.substr(0, digits), engine::kMaxLegs));
-    }
-    chains.assign(k, legs.substr(digits + 1));
-  } else {
-    std::size_t from = 0;
-    while (true) {
-      const std::size_t plus = legs.find('+', from);
-      std::string run = Trim(legs.substr(from, plus - from));
-      int copies = 1;
-      const std::size_t x = run.rfind(" x");
-      if (x != std::string::npos && x + 2 < run.size() &&
-          run.find_first_not_of("0123456789", x + 2) == std::string::npos) {
-        copies = std::stoi(run.substr(x + 2, 3));
-        run = Trim(run.substr(0, x));
-      }
-      if (copies < 1 || chains.size() + copies > static_cast<std::size_t>(engine::kMaxLegs)) {
-        throw InvalidMechanism(
-            fmt::format("--mechanism: more than {} legs", engine::kMaxLegs));
-      }
-      chains.insert(chains.end(), copies, run);
-      if (plus == std::string::npos) break;
-      from = plus + 1;
-    }
-  }
-  return engine::SpecFromTexts(chains, base, platform, notation);
-}
-
-engine::MechanismSpec SpecFromInput(const MechanismInput& input, const std::string& command) {
-  const int sources = !input.file.empty() + !input.legs.empty() + !input.notation.empty() +
-                      (!input.db.empty() || input.id.has_value());
+ResolvedMechanism ResolveMechanism(const MechanismInput& input, const std::string& command,
+                                   SpecName name) {
+  const int sources = SourceCount(input);
   if (sources == 0) {
     throw InvalidMechanism(
-        fmt::format("{}: give FILE, --leg, --mechanism NOTATION or --db X --id N", command));
+        fmt::format("{}: give FILE, --leg, --mechanism or --db with --id", command));
   }
   if (sources > 1) {
     throw InvalidMechanism(fmt::format(
-        "{}: give only one of FILE, --leg, --mechanism and --db/--id", command));
+        "{}: give one of FILE, --leg, --mechanism or --db with --id, not several", command));
   }
-  if (!input.file.empty()) return engine::ReadMechanismFile(input.file);
-  if (!input.notation.empty()) return SpecFromNotation(input.notation);
-  if (!input.db.empty() || input.id) {
-    if (input.db.empty() || !input.id) {
-      throw InvalidMechanism(fmt::format("{}: --db and --id go together", command));
-    }
-    return SpecFromCatalogue(input.db, *input.id, command);
+  if (!input.db.empty() || input.id) return FromCatalogue(input, command, name);
+  ResolvedMechanism out;
+  if (!input.file.empty()) {
+    out.spec = engine::ReadMechanismFile(input.file);
+  } else if (!input.notation.empty()) {
+    out.spec = SpecOfNotation(input.notation,
+                              name == SpecName::kNotation ? input.notation : input.name);
+  } else {
+    out.spec = FromLegs(input, command);
   }
-  std::vector<std::string> chains = input.legs;
-  if (input.leg_count) {
-    if (*input.leg_count < 1 || *input.leg_count > engine::kMaxLegs) {
-      throw InvalidMechanism(fmt::format("{}: --legs must be 1..{}", command, engine::kMaxLegs));
-    }
-    if (chains.size() != 1) {
-      throw InvalidMechanism(
-          fmt::format("{}: --legs N repeats one --leg; with several --leg, omit it", command));
-    }
-    chains.assign(*input.leg_count, chains.front());
-  }
-  return engine::SpecFromTexts(chains, input.base, input.platform, input.name);
+  return out;
+}
+
+engine::MechanismSpec SpecFromInput(const MechanismInput& input, const std::string& command) {
+  return ResolveMechanism(input, command, SpecName::kNotation).spec;
 }
 
 }  // namespace pocsynth::cli

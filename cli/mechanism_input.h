@@ -1,5 +1,6 @@
-// The mechanism options shared by `draw` and `export`: FILE.json, --leg /
-// --legs / --base / --platform, --mechanism NOTATION, or --db X --id N.
+// The one input resolver of every command that takes one mechanism (analyze,
+// draw, export): FILE.json, --leg / --legs / --base / --platform, --mechanism
+// NOTATION (or that notation pasted into --leg), or --db X --id N.
 #pragma once
 
 #include <cstdint>
@@ -29,18 +30,30 @@ struct MechanismInput {
 /// Adds the options above to `command`.
 void AddMechanismInputOptions(CLI::App& command, MechanismInput& input);
 
-/// The mechanism the options name. `command` prefixes messages ("draw: ...").
-/// Throws InvalidMechanism for bad or conflicting input, Error for a
-/// catalogue that cannot be read or has no such row.
+/// The mechanism the options name, and the catalogue row it came from.
+struct ResolvedMechanism {
+  engine::MechanismSpec spec;
+  /// Set for --db X --id N: the row, read by id (its spec is
+  /// catalog::SpecOfEntry's, named "catalogue row N").
+  std::optional<catalog::CatalogueEntry> row;
+};
+
+/// What a resolved spec is named where the input gives no name of its own:
+/// analyze prints --name (a catalogue row: "catalogue row N"); a picture or a
+/// model is captioned with the notation it was drawn from (--mechanism, or
+/// the row's notation).
+enum class SpecName : std::uint8_t { kGiven, kNotation };
+
+/// Resolves the options. `command` prefixes messages ("draw: ..."). A
+/// --mechanism notation is read by engine::ParseMechanismNotation, also when
+/// pasted into a single --leg (a leg count, '+' or a ", base"/", platform"
+/// part make it one). Throws InvalidMechanism for bad or conflicting input,
+/// Error for a catalogue that cannot be read or has no such row.
+ResolvedMechanism ResolveMechanism(const MechanismInput& input, const std::string& command,
+                                   SpecName name = SpecName::kGiven);
+
+/// ResolveMechanism(input, command, SpecName::kNotation).spec: draw's and
+/// export's mechanism.
 engine::MechanismSpec SpecFromInput(const MechanismInput& input, const std::string& command);
-
-/// The mechanism of a catalogue row (its legs' closed matrices and presets),
-/// named by its notation.
-engine::MechanismSpec SpecFromEntry(const catalog::CatalogueEntry& entry);
-
-/// Parses a catalogue notation: "3-R||R||R||P, base coplanar",
-/// "U-P-S x3 + R_|_R_|_P, platform concurrent", "R||R". Throws
-/// InvalidMechanism naming the part that is wrong.
-engine::MechanismSpec SpecFromNotation(const std::string& notation);
 
 }  // namespace pocsynth::cli

@@ -133,11 +133,11 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
                       {"verdict", engine::VerdictText(verdict)}};
   }
   out["actuation"] = ActuationJsonOf(m);
-  const engine::UnlistedReason listing = m.Listing();
-  out["listed"] = listing == engine::UnlistedReason::kListed;
-  out["unlisted_reason"] = listing == engine::UnlistedReason::kListed
+  const engine::HiddenReason listing = m.Listing();
+  out["listed"] = listing == engine::HiddenReason::kListed;
+  out["hidden_reason"] = listing == engine::HiddenReason::kListed
                                ? nlohmann::json(nullptr)
-                               : nlohmann::json(engine::UnlistedReasonName(listing));
+                               : nlohmann::json(engine::HiddenReasonName(listing));
   out["degeneracy"] = m.degeneracy ? nlohmann::json(engine::DegeneracyKindNames(m.degeneracy->kinds))
                                    : nlohmann::json(nullptr);
   return out;
@@ -236,7 +236,7 @@ void PrintCsvHeader(bool types) {
             << "id,legs,joints,dof,t,r,label,base,platform,notation,loops,numeric_dof,"
                "numeric_t,numeric_r,full_cycle,agrees,mobility_class,instantaneous_dof,"
                "instantaneous_t,instantaneous_r,internal_dof,pure,actuation_status,schemes,"
-               "best_scheme,base_actuated,listed,unlisted_reason,degeneracy\n";
+               "best_scheme,base_actuated,listed,hidden_reason,degeneracy\n";
 }
 
 void PrintCsvRow(const catalog::CatalogueEntry& e) {
@@ -262,9 +262,9 @@ void PrintCsvRow(const catalog::CatalogueEntry& e) {
   const RowActuation a = RowActuationOf(m);
   std::cout << fmt::format("{},{},{},{},", a.status, a.decided ? std::to_string(a.schemes) : "",
                            a.best, a.schemes > 0 ? (a.base_mounted ? "1" : "0") : "");
-  // The listing as the view's listed, unlisted_reason and degeneracy write it.
-  const engine::UnlistedReason listing = m.Listing();
-  const bool listed = listing == engine::UnlistedReason::kListed;
+  // The listing as the view's listed, hidden_reason and degeneracy write it.
+  const engine::HiddenReason listing = m.Listing();
+  const bool listed = listing == engine::HiddenReason::kListed;
   std::string degeneracy;
   if (m.degeneracy) {
     degeneracy = m.degeneracy->any()
@@ -272,7 +272,7 @@ void PrintCsvRow(const catalog::CatalogueEntry& e) {
                      : "none";
   }
   std::cout << fmt::format("{},{},{}\n", listed ? 1 : 0,
-                           listed ? "" : engine::UnlistedReasonName(listing), CsvField(degeneracy));
+                           listed ? "" : engine::HiddenReasonName(listing), CsvField(degeneracy));
 }
 
 std::string TextRow(const catalog::CatalogueEntry& e) {

@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "catalog/catalogue_reader.h"
+#include "catalog/entry_mechanism.h"
 #include "catalog/motion_label.h"
 #include "cli/draw_command.h"
 #include "cli/query_command.h"
@@ -78,7 +79,10 @@ int RunReport(const ReportOptions& options) {
     const catalog::MechanismRow& m = entry.mechanism;
     draw::ReportRow row;
     row.heading = fmt::format("#{}  {}", m.id, entry.notation);
-    row.svg = DrawSpec(SpecFromEntry(entry), options.animate).svg;
+    // Captioned with the row's notation, as `query` prints the row.
+    engine::MechanismSpec spec = catalog::SpecOfEntry(entry);
+    spec.name = entry.notation;
+    row.svg = DrawSpec(spec, options.animate).svg;
     row.results.push_back(fmt::format("DOF {}, POC {}, loops xi {}, overconstraints {}", m.dof,
                                       entry.label, fmt::join(m.loop_xi, " "),
                                       m.overconstraints()));

@@ -1,4 +1,4 @@
-// Actuation (issue 13): which joints, driven by motors, control the platform.
+// Actuation: which joints, driven by motors, control the platform.
 // A set of driven joints is valid when, with them locked, the platform cannot
 // move; internal motions of a leg that leave the platform still need no
 // motor. Decided at the reference configuration of a regular motion, where

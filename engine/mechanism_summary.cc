@@ -5,13 +5,13 @@
 
 namespace pocsynth::engine {
 
-const char* UnlistedReasonName(UnlistedReason reason) {
+const char* HiddenReasonName(HiddenReason reason) {
   switch (reason) {
-    case UnlistedReason::kListed: return "listed";
-    case UnlistedReason::kRigid: return "rigid";
-    case UnlistedReason::kUndecided: return "undecided";
-    case UnlistedReason::kNotRegular: return "not-regular";
-    case UnlistedReason::kDegenerate: return "degenerate";
+    case HiddenReason::kListed: return "listed";
+    case HiddenReason::kRigid: return "rigid";
+    case HiddenReason::kUndecided: return "undecided";
+    case HiddenReason::kNotRegular: return "not-regular";
+    case HiddenReason::kDegenerate: return "degenerate";
   }
   return "?";
 }
@@ -21,15 +21,15 @@ int MechanismSummary::overconstraints() const {
   return 6 * loops - std::accumulate(loop_xi.begin(), loop_xi.end(), 0);
 }
 
-UnlistedReason MechanismSummary::Listing() const {
+HiddenReason MechanismSummary::Listing() const {
   // The default query's order of checks (schema/catalogue.sql's view writes
   // the same CASE): a designer is shown mobile, decided, regular mechanisms
   // that one would build.
-  if (dof == 0) return UnlistedReason::kRigid;
-  if (!mobility.decided) return UnlistedReason::kUndecided;
-  if (mobility.mobility_class != MobilityClass::kRegular) return UnlistedReason::kNotRegular;
-  if (degeneracy && degeneracy->any()) return UnlistedReason::kDegenerate;
-  return UnlistedReason::kListed;
+  if (dof == 0) return HiddenReason::kRigid;
+  if (!mobility.decided) return HiddenReason::kUndecided;
+  if (mobility.mobility_class != MobilityClass::kRegular) return HiddenReason::kNotRegular;
+  if (degeneracy && degeneracy->any()) return HiddenReason::kDegenerate;
+  return HiddenReason::kListed;
 }
 
 }  // namespace pocsynth::engine

@@ -77,7 +77,7 @@ struct DegeneracySummary {
 
 /// Why the default listing leaves a row out, in the order the checks run:
 /// the first that applies is the reason.
-enum class UnlistedReason : std::uint8_t {
+enum class HiddenReason : std::uint8_t {
   kListed,       ///< shown
   kRigid,        ///< finite DOF 0
   kUndecided,    ///< the finite analysis could not decide
@@ -85,8 +85,8 @@ enum class UnlistedReason : std::uint8_t {
   kDegenerate,   ///< degenerate geometry (coaxial joints, idle joints, ...)
 };
 /// "listed", "rigid", "undecided", "not-regular", "degenerate": the view's
-/// unlisted_reason (NULL for listed) and the JSON's.
-const char* UnlistedReasonName(UnlistedReason reason);
+/// hidden_reason (NULL for listed) and the JSON's.
+const char* HiddenReasonName(HiddenReason reason);
 
 /// One mechanism's analysis as a row stores it: the finite result, the loops,
 /// and the parts that ran (numeric check, actuation, degeneracy).
@@ -111,7 +111,7 @@ struct MechanismSummary {
   /// The POC method's count: 6 (k - 1) - sum of xi_Lj, k - 1 = loop_xi.size().
   int overconstraints() const;
   /// Whether the default listing shows this row, and if not, why.
-  UnlistedReason Listing() const;
+  HiddenReason Listing() const;
 
   friend bool operator==(const MechanismSummary&, const MechanismSummary&) = default;
 };

@@ -1,7 +1,10 @@
 // The legs of a job, checked once each (enumerate/job_legs.h).
 #include "enumerate/job_legs.h"
 
+#include <optional>
 #include <set>
+
+#include <oneapi/tbb/global_control.h>
 
 #include <fmt/format.h>
 
@@ -29,7 +32,15 @@ GeneratedLeg LegOfChain(const std::string& chain, const std::string& label) {
   return leg;
 }
 
-JobLegs BuildJobLegs(int max_joints, const std::vector<std::string>& extra_chains) {
+JobLegs BuildJobLegs(int max_joints, const std::vector<std::string>& extra_chains,
+                     int threads) {
+  // The table is built in parallel (LegTableOf): within the job's thread
+  // limit, as the pipeline runs after it.
+  std::optional<tbb::global_control> parallelism;
+  if (threads > 0) {
+    parallelism.emplace(tbb::global_control::max_allowed_parallelism,
+                        static_cast<std::size_t>(threads));
+  }
   JobLegs job;
   job.generated = GenerateLegs(max_joints);
   std::set<engine::TopologyMatrix> known;

@@ -24,8 +24,10 @@ GeneratedLeg LegOfChain(const std::string& chain, const std::string& label);
 
 /// Generates the legs of up to `max_joints` joints, then adds `extra_chains`
 /// (e.g. 6-joint U-P-S beside generated legs of up to 5 joints) where their
-/// closed matrix is new, and builds the table. Throws InvalidMechanism for
+/// closed matrix is new, and builds the table, on at most `threads` threads
+/// (0: every core), as the job's --threads says. Throws InvalidMechanism for
 /// an extra leg LegOfChain refuses.
-JobLegs BuildJobLegs(int max_joints, const std::vector<std::string>& extra_chains = {});
+JobLegs BuildJobLegs(int max_joints, const std::vector<std::string>& extra_chains = {},
+                     int threads = 0);
 
 }  // namespace pocsynth::enumerate

@@ -263,13 +263,13 @@ SELECT id, leg_ref,
   -- id k); NULL when not looked for (rigid rows).
   CASE WHEN (motion >> 21) & 1 THEN (motion >> 22) & 15 END AS degeneracy,
   -- The default listing of `pocsynth query`: mobile (finite dof > 0),
-  -- decided, regular, free of degenerate geometry; unlisted_reason is the
+  -- decided, regular, free of degenerate geometry; hidden_reason is the
   -- first of these that fails (engine::MechanismSummary::Listing).
   CASE WHEN (code >> 13) & 31 = 0 THEN 'rigid'
        WHEN (motion >> 18) & 1 THEN 'undecided'
        WHEN motion & 3 <> 0 THEN 'not-regular'
        WHEN (motion >> 22) & 15 <> 0 THEN 'degenerate'
-  END AS unlisted_reason,
+  END AS hidden_reason,
   CASE WHEN actuation IS NULL THEN 'not checked'
        WHEN actuation & 1 THEN 'undecided' ELSE 'decided' END AS actuation_status,
   CASE WHEN actuation & 1 = 0 THEN
@@ -347,7 +347,7 @@ SELECT m.id,
               WHERE mask = (m.best_scheme_mask >> 30) & 63) ELSE '' END
        END AS best_scheme,
        m.base_actuated,
-       m.unlisted_reason IS NULL AS listed, m.unlisted_reason,
+       m.hidden_reason IS NULL AS listed, m.hidden_reason,
        -- The degenerate geometry found, "coaxial-joints, idle-joints"; 'none',
        -- or NULL where it was not looked for (rigid rows).
        CASE WHEN m.degeneracy = 0 THEN 'none' WHEN m.degeneracy > 0 THEN

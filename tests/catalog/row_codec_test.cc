@@ -298,13 +298,13 @@ TEST(CatalogRowCodec, UndecidedFiniteMobilityAndModesRoundTripAndTheViewShowsThe
 TEST(CatalogRowCodec, DegeneracyRoundTripsAndTheViewListsAsTheSummaryDoes) {
   // Every combination of the fields the listing reads: dof 0 or not, decided,
   // the three classes, degeneracy not looked for, none, or each mask. The
-  // view's listed and unlisted_reason must be engine::MechanismSummary::
+  // view's listed and hidden_reason must be engine::MechanismSummary::
   // Listing's, and its degeneracy the kind names of the mask.
   Database db(":memory:");
   ApplySchema(db);
   Statement insert(db, "INSERT INTO mechanisms (id, leg_ref, code, motion) VALUES (?1, 1, ?2, ?3)");
   Statement select(db,
-                   "SELECT listed, unlisted_reason, degeneracy FROM mechanisms_readable "
+                   "SELECT listed, hidden_reason, degeneracy FROM mechanisms_readable "
                    "WHERE id = ?1");
   std::mt19937 random(55);
   int id = 0;
@@ -329,10 +329,10 @@ TEST(CatalogRowCodec, DegeneracyRoundTripsAndTheViewListsAsTheSummaryDoes) {
               .Run();
           select.Bind(1, id);
           ASSERT_TRUE(select.Step());
-          const engine::UnlistedReason reason = row.Listing();
-          EXPECT_EQ(select.ColumnInt(0), reason == engine::UnlistedReason::kListed ? 1 : 0);
+          const engine::HiddenReason reason = row.Listing();
+          EXPECT_EQ(select.ColumnInt(0), reason == engine::HiddenReason::kListed ? 1 : 0);
           EXPECT_EQ(select.ColumnOptionalText(1).value_or("listed"),
-                    engine::UnlistedReasonName(reason));
+                    engine::HiddenReasonName(reason));
           std::string names;
           for (const std::string& name : engine::DegeneracyKindNames(static_cast<std::uint8_t>(
                    kinds < 0 ? 0 : kinds))) {
@@ -342,7 +342,7 @@ TEST(CatalogRowCodec, DegeneracyRoundTripsAndTheViewListsAsTheSummaryDoes) {
                     kinds < 0 ? "NULL" : kinds == 0 ? "none" : names)
               << kinds;
           select.Reset();
-          listed += reason == engine::UnlistedReason::kListed;
+          listed += reason == engine::HiddenReason::kListed;
         }
       }
     }

@@ -1,5 +1,5 @@
 // The schema: embedded text, version, idempotence, the readable views, and
-// the storage budget of a mechanism row (issue 5: at most 32 bytes on disk).
+// the storage budget of a mechanism row (at most 32 bytes on disk).
 #include "catalog/schema.h"
 
 #include <gtest/gtest.h>

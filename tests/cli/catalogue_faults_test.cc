@@ -1,6 +1,6 @@
-// A catalogue that survives faults, end to end through the binary (issue 7,
-// part 3): a full disk, kill -9 several times, Ctrl-C, damaged and foreign
-// files, and queries while a run writes.
+// A catalogue that survives faults, end to end through the binary: a full
+// disk, kill -9 several times, Ctrl-C, damaged and foreign files, and queries
+// while a run writes.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -36,7 +36,7 @@ using testing::ShellQuote;
 
 /// A run of a few seconds here (241 800 candidates: 1 to 3 legs of up to 4
 /// joints, 9 s on 2 threads; 1 to 6 legs became twice that with the
-/// platform-orientation legs of issue 12): long enough
+/// platform-orientation legs): long enough
 /// to be interrupted at several points and to commit more than once before
 /// it ends (every 50 000 rows or every second), short enough for CI.
 const std::vector<std::string> kRunArgs = {"--legs", "1-3", "--max-joints", "4", "--verify",

@@ -282,7 +282,7 @@ TEST_F(EnumerateTest, FiveJointFamilies) {
   EXPECT_TRUE(Contains(Query(db, "--poc 3T --legs 3"), "R_|_R-P-R_|_R; 1||5; 2||4", "coplanar",
                        "coplanar"));  // Tsai's 3-UPU
   EXPECT_TRUE(Contains(Query(db, "--poc 1T2R --legs 3"), "R_|_P-S", "coplanar", "general"));  // 3-RPS
-  // Platform-orientation legs (issue 12), generated now.
+  // Platform-orientation legs are generated.
   const auto translational = Query(db, "--poc 3T --legs 3 --all");
   for (const auto& [chain, base] : kOrientationLegs) {
     EXPECT_TRUE(Contains(translational, chain, base, "general")) << chain << ", base " << base;

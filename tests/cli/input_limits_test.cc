@@ -1,4 +1,4 @@
-// Limits on input (issue 7, part 4): legs too long, too many legs, huge
+// Limits on input: legs too long, too many legs, huge
 // files, deep nesting, long chains, huge numbers. Each is refused with one
 // line naming where and what, exit 2, in bounded time (ctest's timeout) and
 // memory (the children's peak RSS).

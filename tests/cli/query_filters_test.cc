@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "catalog/catalogue_reader.h"
 #include "catalog/database.h"
 #include "catalog/statement.h"
 #include "engine/chain_notation.h"
@@ -54,19 +55,31 @@ class QueryFiltersTest : public ::testing::Test {
       std::ifstream in(*dir_ / "stamp");
       std::getline(in, stored);
     }
-    if (stored != stamp || !std::filesystem::exists(Db())) {
+    // The whole listing is read once per catalogue too (a JSON file beside
+    // it): each ctest process would otherwise list every row again.
+    const std::filesystem::path all_file = *dir_ / "all.json";
+    if (stored != stamp || !std::filesystem::exists(Db()) || !std::filesystem::exists(all_file)) {
       for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(Db() + suffix);
+      std::filesystem::remove(*dir_ / "stamp");
       const auto run =
           RunPocsynth("enumerate --db " + ShellQuote(Db()) + " --legs 3 --max-joints 4");
-      if (run.status == 0) std::ofstream(*dir_ / "stamp") << stamp << "\n";
+      const auto all = run.status == 0 ? RunPocsynth("query --db " + ShellQuote(Db()) +
+                                                     " --all --json")
+                                       : run;
+      if (run.status == 0 && all.status == 0) {
+        std::ofstream(all_file) << all.out;
+        std::ofstream(*dir_ / "stamp") << stamp << "\n";
+      }
       ::flock(lock, LOCK_UN);
       ::close(lock);
       ASSERT_EQ(run.status, 0) << run.err;
+      ASSERT_EQ(all.status, 0) << all.err;
     } else {
       ::flock(lock, LOCK_UN);
       ::close(lock);
     }
-    all_ = new nlohmann::json(Query("--all"));
+    std::ifstream in(all_file);
+    all_ = new nlohmann::json(nlohmann::json::parse(in));
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -150,8 +163,8 @@ TEST_F(QueryFiltersTest, TheViewsListedColumnIsTheDefaultListing) {
   for (const auto& row : *all_) {
     const bool listed = row["listed"].get<bool>();
     EXPECT_EQ(listed, shown.count(row["id"].get<std::int64_t>()) == 1) << row["notation"];
-    EXPECT_EQ(listed, row["unlisted_reason"].is_null()) << row["notation"];
-    if (!listed) ++reasons[row["unlisted_reason"].get<std::string>()];
+    EXPECT_EQ(listed, row["hidden_reason"].is_null()) << row["notation"];
+    if (!listed) ++reasons[row["hidden_reason"].get<std::string>()];
     // Degenerate geometry is looked for on every mobile row, and only there.
     EXPECT_EQ(row["degeneracy"].is_null(), row["dof"].get<int>() == 0) << row["notation"];
   }
@@ -159,6 +172,26 @@ TEST_F(QueryFiltersTest, TheViewsListedColumnIsTheDefaultListing) {
   for (const char* reason : {"rigid", "undecided", "not-regular", "degenerate"}) {
     EXPECT_GT(reasons[reason], 0) << reason;
   }
+}
+
+TEST_F(QueryFiltersTest, TheViewsNotationIsTheProgramsOnEveryRow) {
+  // schema/catalogue.sql writes the notation in SQL; the reader prints it with
+  // the one printer (engine::FormatMechanismNotation): the same text on every
+  // row, and the display form reads back to the same legs.
+  catalog::Database db(Db(), catalog::Database::Mode::kReadOnly);
+  catalog::Statement select(db, "SELECT id, notation FROM mechanisms_readable ORDER BY id");
+  catalog::CatalogueReader reader(Db());
+  catalog::Filter every;
+  every.order = catalog::Order::kId;
+  std::size_t rows = 0;
+  reader.ForEach(every, [&](const catalog::CatalogueEntry& entry) {
+    ASSERT_TRUE(select.Step());
+    ASSERT_EQ(select.ColumnInt64(0), entry.mechanism.id);
+    EXPECT_EQ(select.ColumnText(1), entry.notation) << entry.mechanism.id;
+    ++rows;
+  });
+  EXPECT_FALSE(select.Step());
+  EXPECT_EQ(rows, all_->size());
 }
 
 TEST_F(QueryFiltersTest, DefaultHidesRowsThatAreNotRegular) {
@@ -452,7 +485,7 @@ TEST_F(QueryFiltersTest, QueryAndAnalyzeUseTheSameVerdictWords) {
   // 12 realisations, 10 find 3 DOF (singular, 3T nearby, the motion does not
   // keep the relations), one 4 (regular, 1T and 3 internal) and one a single
   // tangent direction (then the 1T mode of the relations). The POC route's
-  // realisation gives the 4, the numeric route's the 1 (issue 11 note).
+  // realisation gives the 4, the numeric route's the 1.
   const auto plain = RunPocsynth("query --all --db " + ShellQuote(Db()));
   ASSERT_EQ(plain.status, 0);
   const std::set<std::string> known = {

@@ -1,4 +1,4 @@
-// Actuation (issue 13): the literature's actuations are valid, concurrent S
+// Actuation: the literature's actuations are valid, concurrent S
 // centres and tied rates are not, the schemes come best first, and on random
 // mechanisms the verdict matches an independent computation on the numeric
 // check's own realisation (the driven joints' columns removed from its
@@ -225,7 +225,7 @@ TEST(Actuation, RigidHasNothingToDriveAndNonRegularIsNotDecided) {
   const ActuationVerdict locked = Verdict(rigid, "1/1/1");
   EXPECT_TRUE(locked.valid);
   EXPECT_TRUE(locked.redundant);
-  // Shaky but rigid (issue 11): still nothing to drive.
+  // Shaky but rigid: still nothing to drive.
   const Analysed shaky = Of(Copies("R#R*R*R", 3), "coplanar", "general");
   EXPECT_EQ(shaky.poc.dof, 0);
   EXPECT_TRUE(shaky.actuation.decided());

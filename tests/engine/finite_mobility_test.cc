@@ -41,7 +41,7 @@ std::vector<std::string> Copies(const std::string& chain, int count) {
 const Case kCases[] = {
     // Three coplanar base joints, then a 3-R spherical group: the twist
     // spaces meet in 3 dimensions at the assembled pose, but the second-order
-    // closure equations admit no motion (issue 11; checked independently by
+    // closure equations admit no motion (checked independently by
     // a numerical local dimension test on the configuration space).
     {"3 x R#R*R*R, base coplanar",
      Copies("R#R*R*R", 3),
@@ -225,7 +225,7 @@ TEST(FiniteMobility, OverconstrainedRegularMotionsPassTheSecondOrderTest) {
 }
 
 TEST(FiniteMobility, AVanishingSecondOrderWithoutAMotionIsNotCalledRegular) {
-  // A catalogue mechanism of platform-orientation legs (issue 12): its
+  // A catalogue mechanism of platform-orientation legs: its
   // closure kernel has one direction, every second-order form vanishes, yet
   // no motion leaves q0. The independent computation is the continuation of
   // SampleFiniteMotion (steps of 1e-3 along the kernel, continued), which
