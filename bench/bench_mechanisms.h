@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
 
 namespace pocsynth::bench {
 

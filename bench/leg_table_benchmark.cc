@@ -8,11 +8,11 @@
 #include <benchmark/benchmark.h>
 #include <oneapi/tbb/parallel_for.h>
 
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
-#include "enumerate/leg_generator.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/poc/mobility.h"
 #include "enumerate/item_analysis.h"
+#include "enumerate/leg_generator.h"
 
 namespace pocsynth::enumerate {
 namespace {

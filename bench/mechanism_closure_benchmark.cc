@@ -2,9 +2,9 @@
 // rules: closing the mechanism (legs, base and platform).
 #include <benchmark/benchmark.h>
 
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/mobility.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/poc/mobility.h"
 
 namespace pocsynth::engine {
 namespace {

@@ -6,11 +6,11 @@
 
 #include "bench/bench_mechanisms.h"
 
-#include "engine/geometric_realisation.h"
-#include "engine/leg_poc.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/mobility.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/poc/leg_poc.h"
+#include "engine/poc/mobility.h"
+#include "engine/realisation/geometric_realisation.h"
 
 namespace pocsynth::engine {
 namespace {

@@ -4,10 +4,10 @@
 
 #include "bench/bench_mechanisms.h"
 
-#include "engine/geometric_realisation.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/screw_check.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/realisation/geometric_realisation.h"
 
 namespace pocsynth::engine {
 namespace {

@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/mechanism_summary.h"
+#include "engine/analysis/mechanism_summary.h"
+#include "engine/model/topology.h"
 #include "engine/result_status.h"
-#include "engine/topology.h"
 
 namespace pocsynth::catalog {
 

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "engine/error.h"
-#include "engine/leg_closure.h"
+#include "engine/model/leg_closure.h"
 
 namespace pocsynth::catalog {
 

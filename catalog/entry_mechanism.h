@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "catalog/catalogue_rows.h"
-#include "engine/closed_leg.h"
-#include "engine/mechanism.h"
-#include "engine/topology.h"
+#include "engine/model/closed_leg.h"
+#include "engine/model/mechanism.h"
+#include "engine/model/topology.h"
 
 namespace pocsynth::catalog {
 

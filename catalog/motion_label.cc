@@ -6,7 +6,7 @@
 #include <cctype>
 
 #include "engine/error.h"
-#include "engine/topology.h"
+#include "engine/model/topology.h"
 
 namespace pocsynth::catalog {
 

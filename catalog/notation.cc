@@ -1,8 +1,8 @@
 // Mechanism notation, mirrored by the views of schema/catalogue.sql.
 #include "catalog/notation.h"
 
-#include "engine/chain_notation.h"
-#include "engine/mechanism_notation.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_notation.h"
 
 namespace pocsynth::catalog {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "catalog/catalogue_rows.h"
-#include "engine/topology.h"
+#include "engine/model/topology.h"
 
 namespace pocsynth::catalog {
 

@@ -6,8 +6,8 @@
 #include <bit>
 #include <cstdint>
 
-#include "engine/degenerate_geometry.h"
 #include "engine/error.h"
+#include "engine/analysis/degenerate_geometry.h"
 
 namespace pocsynth::catalog {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/actuation.h"
-#include "engine/mechanism.h"
+#include "engine/model/mechanism.h"
+#include "engine/analysis/actuation.h"
 
 namespace pocsynth::cli {
 

@@ -4,9 +4,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "engine/chain_notation.h"
-#include "engine/engine_agreement.h"
-#include "engine/leg_closure.h"
+#include "engine/model/leg_closure.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/analysis/engine_agreement.h"
 
 namespace pocsynth::cli {
 

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
+#include "engine/model/mechanism.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/poc/mobility.h"
 
 namespace pocsynth::cli {
 

@@ -4,7 +4,7 @@
 #include "cli/analyze_command.h"
 
 #include "cli/geometry_json.h"
-#include "engine/mechanism_geometry.h"
+#include "draw/mechanism_geometry.h"
 
 #include <algorithm>
 #include <cctype>
@@ -19,15 +19,15 @@
 #include "cli/analysis_report.h"
 #include "cli/degenerate_report.h"
 #include "cli/mechanism_input.h"
-#include "engine/actuation.h"
-#include "engine/degenerate_geometry.h"
-#include "engine/engine_agreement.h"
-#include "engine/mechanism_analysis.h"
+#include "engine/analysis/mechanism_analysis.h"
 #include "engine/error.h"
-#include "engine/mechanism_json.h"
-#include "engine/mechanism_notation.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/notation/mechanism_notation.h"
+#include "engine/analysis/actuation.h"
+#include "engine/analysis/engine_agreement.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/poc/mobility.h"
+#include "engine/analysis/degenerate_geometry.h"
 
 namespace pocsynth::cli {
 
@@ -80,7 +80,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["degenerate"] = DegenerateJson(degenerate);
     out["actuation"] = ActuationJson(mechanism, schemes, given);
-    out["geometry"] = GeometryJson(mechanism, engine::DisplayRealisation(mechanism));
+    out["geometry"] = GeometryJson(mechanism, draw::DisplayRealisation(mechanism));
     if (row) {
       out["catalogue"] = {{"db", options.db},
                           {"id", row->mechanism.id},

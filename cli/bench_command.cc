@@ -15,8 +15,8 @@
 
 #include "catalog/catalogue_writer.h"
 #include "cli/catalogue_sink.h"
-#include "enumerate/job_legs.h"
 #include "cli/program_version.h"
+#include "enumerate/job_legs.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/pipeline.h"
 

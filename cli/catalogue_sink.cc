@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catalog/row_codec.h"
-#include "engine/actuation.h"
+#include "engine/analysis/actuation.h"
 
 namespace pocsynth::cli {
 

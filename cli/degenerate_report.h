@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/degenerate_geometry.h"
+#include "engine/analysis/degenerate_geometry.h"
 
 namespace pocsynth::cli {
 

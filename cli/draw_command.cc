@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 
 #include "cli/drawing_caption.h"
+#include "draw/animation_poses.h"
 #include "draw/mechanism_drawing.h"
+#include "draw/mechanism_geometry.h"
+#include "engine/analysis/mechanism_analysis.h"
 #include "engine/error.h"
-#include "engine/animation_poses.h"
-#include "engine/mechanism_geometry.h"
-#include "engine/mechanism_analysis.h"
 
 namespace pocsynth::cli {
 
@@ -24,13 +24,13 @@ DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
   analysis.actuation = engine::RunWhen::kNever;
   analysis.degeneracy = engine::RunWhen::kNever;
   const engine::PocResult poc = engine::AnalyseMechanism(mechanism, analysis).poc;
-  const engine::Realisation realisation = engine::DisplayRealisation(mechanism);
-  std::vector<engine::MechanismGeometry> frames = {engine::PlaceAt(mechanism, realisation)};
+  const engine::Realisation realisation = draw::DisplayRealisation(mechanism);
+  std::vector<draw::MechanismGeometry> frames = {draw::PlaceAt(mechanism, realisation)};
   std::string note;
   if (animate) {
-    engine::AnimationPoses poses =
-        engine::SampleAnimation(mechanism, realisation, engine::kAnimationPoses,
-                                engine::kAnimationStep, realisation.seed);
+    draw::AnimationPoses poses =
+        draw::SampleAnimation(mechanism, realisation, draw::kAnimationPoses,
+                                draw::kAnimationStep, realisation.seed);
     if (poses.rigid) {
       note = fmt::format("Rigid: a still picture ({})", poses.detail);
     } else if (poses.path_poses < 2) {

@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "engine/chain_notation.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism_notation.h"
+#include "engine/model/leg_closure.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_notation.h"
 
 namespace pocsynth::cli {
 

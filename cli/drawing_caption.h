@@ -4,8 +4,8 @@
 #include <string>
 
 #include "draw/mechanism_drawing.h"
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
+#include "engine/model/mechanism.h"
+#include "engine/poc/mobility.h"
 
 namespace pocsynth::cli {
 

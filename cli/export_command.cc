@@ -7,10 +7,10 @@
 #include <fmt/format.h>
 
 #include "cli/drawing_caption.h"
-#include "engine/actuation.h"
+#include "draw/mechanism_geometry.h"
+#include "engine/analysis/mechanism_analysis.h"
 #include "engine/error.h"
-#include "engine/mechanism_analysis.h"
-#include "engine/mechanism_geometry.h"
+#include "engine/analysis/actuation.h"
 #include "mjcf/mjcf_model.h"
 
 namespace pocsynth::cli {
@@ -19,7 +19,7 @@ int RunExport(const ExportOptions& options) {
   if (!options.mjcf) throw InvalidMechanism("export: give a format: --mjcf");
   if (options.out.empty()) throw InvalidMechanism("export: give -o FILE.xml");
   const engine::Mechanism mechanism(SpecFromInput(options.input, "export"));
-  const engine::Realisation realisation = engine::DisplayRealisation(mechanism);
+  const engine::Realisation realisation = draw::DisplayRealisation(mechanism);
   mjcf::MjcfOptions mjcf_options;
   mjcf_options.model_name =
       mechanism.name().empty() ? NotationOf(mechanism) : mechanism.name();

@@ -11,13 +11,13 @@ nlohmann::json Vector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; 
 
 nlohmann::json GeometryJson(const engine::Mechanism& mechanism,
                             const engine::Realisation& realisation) {
-  const engine::MechanismGeometry geometry = engine::PlaceAt(mechanism, realisation);
+  const draw::MechanismGeometry geometry = draw::PlaceAt(mechanism, realisation);
   nlohmann::json joints = nlohmann::json::array();
   nlohmann::json base = nlohmann::json::array();
   nlohmann::json platform = nlohmann::json::array();
   for (std::size_t l = 0; l < geometry.legs.size(); ++l) {
-    const engine::PlacedLeg& leg = geometry.legs[l];
-    for (const engine::PlacedJoint& joint : leg.joints) {
+    const draw::PlacedLeg& leg = geometry.legs[l];
+    for (const draw::PlacedJoint& joint : leg.joints) {
       joints.push_back({{"joint", joint.ref.ToString()},
                         {"type", std::string(1, engine::JointLetter(joint.type))},
                         {"point", Vector(joint.axis.point)},

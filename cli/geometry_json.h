@@ -4,15 +4,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/mechanism.h"
-#include "engine/mechanism_geometry.h"
+#include "draw/mechanism_geometry.h"
+#include "engine/model/mechanism.h"
 
 namespace pocsynth::cli {
 
 /// {"frame": "base", "seed": N, "joints": [{"joint": "L1.J1", "type": "R",
 /// "point": [x,y,z], "direction": [x,y,z]}, ...], "base": [{"leg": 1,
 /// "point": [...]}, ...], "platform": [...]}; `realisation` is a display
-/// realisation (engine::DisplayRealisation).
+/// realisation (draw::DisplayRealisation).
 nlohmann::json GeometryJson(const engine::Mechanism& mechanism,
                             const engine::Realisation& realisation);
 

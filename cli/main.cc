@@ -11,15 +11,15 @@
 #include "cli/analyze_command.h"
 #include "cli/bench_command.h"
 #include "cli/draw_command.h"
+#include "cli/enumerate_command.h"
 #include "cli/export_command.h"
 #include "cli/geometry_json.h"
-#include "cli/enumerate_command.h"
 #include "cli/merge_command.h"
 #include "cli/program_version.h"
 #include "cli/query_command.h"
 #include "cli/report_command.h"
 #include "engine/error.h"
-#include "engine/topology.h"
+#include "engine/model/topology.h"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include "catalog/catalogue_reader.h"
 #include "catalog/entry_mechanism.h"
 #include "engine/error.h"
-#include "engine/mechanism_json.h"
-#include "engine/mechanism_notation.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/notation/mechanism_notation.h"
 
 namespace pocsynth::cli {
 

@@ -11,7 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "catalog/catalogue_rows.h"
-#include "engine/topology.h"
+#include "engine/model/topology.h"
 
 namespace pocsynth::cli {
 

@@ -14,11 +14,11 @@
 #include "catalog/catalogue_reader.h"
 #include "catalog/motion_label.h"
 #include "cli/enumerate_command.h"
-#include "engine/actuation.h"
-#include "engine/degenerate_geometry.h"
-#include "engine/engine_agreement.h"
 #include "engine/error.h"
-#include "engine/finite_mobility.h"
+#include "engine/analysis/actuation.h"
+#include "engine/analysis/engine_agreement.h"
+#include "engine/numeric/finite_mobility.h"
+#include "engine/analysis/degenerate_geometry.h"
 
 namespace pocsynth::cli {
 

@@ -13,9 +13,9 @@
 #include "catalog/entry_mechanism.h"
 #include "catalog/motion_label.h"
 #include "cli/draw_command.h"
-#include "cli/query_command.h"
 #include "cli/enumerate_command.h"
 #include "cli/mechanism_input.h"
+#include "cli/query_command.h"
 #include "draw/html_report.h"
 #include "engine/error.h"
 

@@ -3,6 +3,8 @@
 add_library(pocsynth_draw
   svg_canvas.cc
   label_layout.cc
+  mechanism_geometry.cc
+  animation_poses.cc
   mechanism_drawing.cc
   html_report.cc)
 target_include_directories(pocsynth_draw PUBLIC ${PROJECT_SOURCE_DIR})

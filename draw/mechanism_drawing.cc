@@ -17,7 +17,7 @@ namespace pocsynth::draw {
 namespace {
 
 using engine::JointType;
-using engine::MechanismGeometry;
+using draw::MechanismGeometry;
 using Vector3 = Eigen::Vector3d;
 
 constexpr double kAzimuth = 35.0 * M_PI / 180.0;
@@ -99,7 +99,7 @@ std::vector<std::vector<JointTrack>> Tracks(const std::vector<MechanismGeometry>
       for (const MechanismGeometry& frame : frames) {
         POCSYNTH_CHECK(frame.legs.size() == legs.size() &&
                        frame.legs[l].joints.size() == frames.front().legs[l].joints.size());
-        const engine::PlacedJoint& joint = frame.legs[l].joints[j];
+        const draw::PlacedJoint& joint = frame.legs[l].joints[j];
         track.point.push_back(joint.axis.point);
         track.direction.push_back(joint.axis.direction);
         track.slider.push_back(joint.slider);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/mechanism_geometry.h"
+#include "draw/mechanism_geometry.h"
 
 namespace pocsynth::draw {
 
@@ -34,7 +34,7 @@ struct Drawing {
 /// several a looping SMIL animation through them). Every frame has the same
 /// legs and joints. The view is fixed: azimuth 35 degrees, elevation 22
 /// degrees, z of the base frame up; the scale fits every frame.
-Drawing DrawMechanism(const std::vector<engine::MechanismGeometry>& frames, const Caption& caption,
+Drawing DrawMechanism(const std::vector<draw::MechanismGeometry>& frames, const Caption& caption,
                       const DrawingOptions& options = {});
 
 /// The colour of leg `leg` (0-based, up to 6 legs; Okabe-Ito palette, told

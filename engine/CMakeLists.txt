@@ -1,36 +1,48 @@
-# engine: topology model, notation/matrix/JSON I/O, POC algebra, mobility,
-# screw-theory check. Knows nothing of TBB or SQLite.
+# engine: the analysis of one mechanism. Knows nothing of TBB or SQLite. One
+# library in rooms, each a folder; a room includes only the rooms above it in
+# this list, and no two units include each other, directly or around a cycle
+# (tests/engine/include_graph_test.cc checks both):
+#   error.h, check.h, random.h, result_status.h  shared basics
+#   model/        topology codes, relation closure, legs, the mechanism
+#   notation/     chain, mechanism-notation and JSON readers and printers
+#   realisation/  generic geometry of the relations (directions, then axes)
+#   numeric/      subspaces, twists, ranks, loop kinematics, first and second
+#                 order, finite mobility and motion, the screw check
+#   poc/          the POC rules of the seed paper (leg POC, intersections,
+#                 loops, named directions) with their route's finite mobility
+#   analysis/     what combines the routes: engine agreement, actuation,
+#                 degenerate geometry, the one analysis sequence and the
+#                 summary a catalogue row stores
 add_library(pocsynth_engine
-  topology.cc
-  closure.cc
-  chain_notation.cc
-  leg_closure.cc
-  closed_leg.cc
-  mechanism.cc
-  mechanism_json.cc
-  json_limits.cc
-  direction_realisation.cc
-  subspace.cc
-  leg_poc.cc
-  direction_names.cc
-  mobility.cc
-  actuation.cc
-  twist_space.cc
-  geometric_realisation.cc
-  loop_kinematics.cc
-  second_order.cc
-  relation_residuals.cc
-  finite_mobility.cc
-  first_order.cc
-  finite_motion.cc
-  screw_check.cc
-  degenerate_geometry.cc
-  mechanism_notation.cc
-  mechanism_summary.cc
-  mechanism_analysis.cc
-  arrangement_directions.cc
-  mechanism_geometry.cc
-  animation_poses.cc
+  model/topology.cc
+  model/closure.cc
+  model/leg_closure.cc
+  model/closed_leg.cc
+  model/mechanism.cc
+  notation/chain_notation.cc
+  notation/mechanism_json.cc
+  notation/json_limits.cc
+  notation/mechanism_notation.cc
+  realisation/direction_realisation.cc
+  realisation/geometric_realisation.cc
+  numeric/subspace.cc
+  numeric/rank.cc
+  numeric/twist_space.cc
+  numeric/loop_kinematics.cc
+  numeric/second_order.cc
+  numeric/relation_residuals.cc
+  numeric/first_order.cc
+  numeric/finite_mobility.cc
+  numeric/finite_motion.cc
+  numeric/screw_check.cc
+  poc/leg_poc.cc
+  poc/direction_names.cc
+  poc/mobility.cc
+  poc/arrangement_directions.cc
+  analysis/actuation.cc
+  analysis/degenerate_geometry.cc
+  analysis/mechanism_summary.cc
+  analysis/mechanism_analysis.cc
 )
 target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(pocsynth_engine PUBLIC cxx_std_20)

@@ -6,7 +6,7 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include "engine/error.h"
-#include "engine/mechanism.h"
+#include "engine/model/mechanism.h"
 
 namespace pocsynth::enumerate {
 

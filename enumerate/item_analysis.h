@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/closed_leg.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_analysis.h"
-#include "engine/mechanism_summary.h"
-#include "engine/topology.h"
+#include "engine/analysis/mechanism_analysis.h"
+#include "engine/analysis/mechanism_summary.h"
+#include "engine/model/closed_leg.h"
+#include "engine/model/mechanism.h"
+#include "engine/model/topology.h"
 #include "enumerate/leg_generator.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/work_item.h"

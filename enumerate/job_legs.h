@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "enumerate/leg_generator.h"
 #include "enumerate/item_analysis.h"
+#include "enumerate/leg_generator.h"
 
 namespace pocsynth::enumerate {
 

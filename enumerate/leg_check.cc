@@ -17,12 +17,12 @@
 #include <fmt/format.h>
 
 #include "engine/error.h"
-#include "engine/geometric_realisation.h"
-#include "engine/leg_closure.h"
-#include "engine/leg_poc.h"
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
-#include "engine/union_find.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/model/union_find.h"
+#include "engine/poc/leg_poc.h"
+#include "engine/poc/mobility.h"
+#include "engine/realisation/geometric_realisation.h"
 #include "enumerate/leg_keeping.h"
 
 namespace pocsynth::enumerate {

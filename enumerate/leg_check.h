@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "engine/closure.h"
-#include "engine/leg_closure.h"
-#include "engine/topology.h"
+#include "engine/model/closure.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/topology.h"
 
 namespace pocsynth::enumerate {
 

@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
+#include "engine/notation/chain_notation.h"
 
 namespace pocsynth::enumerate {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/closure.h"
-#include "engine/leg_closure.h"
-#include "engine/topology.h"
+#include "engine/model/closure.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/topology.h"
 #include "enumerate/leg_check.h"
 #include "enumerate/leg_keeping.h"
 

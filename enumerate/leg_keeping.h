@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/closure.h"
+#include "engine/model/closure.h"
 
 namespace pocsynth::enumerate {
 

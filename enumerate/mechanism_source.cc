@@ -2,7 +2,7 @@
 #include "enumerate/mechanism_source.h"
 
 #include "engine/check.h"
-#include "engine/topology.h"
+#include "engine/model/topology.h"
 
 namespace pocsynth::enumerate {
 

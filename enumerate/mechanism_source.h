@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/closed_leg.h"
-#include "engine/topology.h"
+#include "engine/model/closed_leg.h"
+#include "engine/model/topology.h"
 #include "enumerate/leg_generator.h"
 #include "enumerate/work_item.h"
 

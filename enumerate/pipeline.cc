@@ -2,7 +2,7 @@
 // same whatever the thread count.
 #include "enumerate/pipeline.h"
 
-#include "engine/actuation.h"
+#include "engine/analysis/actuation.h"
 
 #include <algorithm>
 #include <map>

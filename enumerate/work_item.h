@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "engine/topology.h"
+#include "engine/model/topology.h"
 
 namespace pocsynth::enumerate {
 

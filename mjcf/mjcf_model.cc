@@ -4,8 +4,8 @@
 #include <fmt/format.h>
 
 #include "draw/mechanism_drawing.h"
+#include "draw/mechanism_geometry.h"
 #include "draw/svg_canvas.h"
-#include "engine/mechanism_geometry.h"
 
 namespace pocsynth::mjcf {
 
@@ -68,9 +68,9 @@ std::string Header(const engine::Realisation& realisation, const MjcfOptions& op
 }
 
 // One joint's body (left open), with its guide, axis and link to the next.
-void AddJointBody(const engine::PlacedLeg& leg, std::size_t j, const std::string& rgba,
+void AddJointBody(const draw::PlacedLeg& leg, std::size_t j, const std::string& rgba,
                   std::string& indent, std::string& xml) {
-  const engine::PlacedJoint& joint = leg.joints[j];
+  const draw::PlacedJoint& joint = leg.joints[j];
   if (joint.type == JointType::kPrismatic) {
     // The guide belongs to the body before the slide.
     xml += indent + Capsule(joint.axis.point - kGuideHalf * joint.axis.direction,
@@ -99,7 +99,7 @@ void AddJointBody(const engine::PlacedLeg& leg, std::size_t j, const std::string
 
 // The platform rides on leg 1: a body without joints, its outline through
 // the legs' attachment points.
-void AddPlatform(const engine::MechanismGeometry& home, const std::string& indent,
+void AddPlatform(const draw::MechanismGeometry& home, const std::string& indent,
                  std::string& xml) {
   const int k = static_cast<int>(home.legs.size());
   xml += indent + "<body name=\"platform\">\n";
@@ -153,10 +153,10 @@ std::string Actuators(const MjcfOptions& options) {
 
 std::string MjcfModel(const engine::Mechanism& mechanism, const engine::Realisation& realisation,
                       const MjcfOptions& options) {
-  const engine::MechanismGeometry home = engine::PlaceAt(mechanism, realisation);
+  const draw::MechanismGeometry home = draw::PlaceAt(mechanism, realisation);
   std::string xml = Header(realisation, options);
   for (int l = 0; l < mechanism.leg_count(); ++l) {
-    const engine::PlacedLeg& leg = home.legs[l];
+    const draw::PlacedLeg& leg = home.legs[l];
     const std::string rgba = Rgba(l);
     std::string indent = "    ";
     std::string closing;

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/geometric_realisation.h"
-#include "engine/mechanism.h"
-#include "engine/topology.h"
+#include "engine/model/mechanism.h"
+#include "engine/model/topology.h"
+#include "engine/realisation/geometric_realisation.h"
 
 namespace pocsynth::mjcf {
 
@@ -26,7 +26,7 @@ std::string JointName(const engine::JointRef& ref);
 std::string BodyName(const engine::JointRef& ref);
 
 /// The model of `realisation` (a display realisation: see
-/// engine::DisplayRealisation) at its own pose, lengths in realisation units
+/// draw::DisplayRealisation) at its own pose, lengths in realisation units
 /// (unit box). Every body frame coincides with the world frame at that pose,
 /// so joint positions and axes are the base-frame axes. MuJoCo's mobility
 /// (joint DOF less the rank of the weld rows) is the instantaneous DOF of the

@@ -13,8 +13,8 @@
 #include "catalog/database.h"
 #include "catalog/schema.h"
 #include "catalog/statement.h"
-#include "engine/degenerate_geometry.h"
 #include "engine/error.h"
+#include "engine/analysis/degenerate_geometry.h"
 #include "tests/catalog/catalogue_fixtures.h"
 
 namespace pocsynth::catalog {

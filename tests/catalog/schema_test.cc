@@ -14,9 +14,9 @@
 #include "catalog/database.h"
 #include "catalog/sqlite_error.h"
 #include "catalog/statement.h"
-#include "engine/finite_mobility.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
+#include "engine/numeric/finite_mobility.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/poc/mobility.h"
 #include "tests/catalog/catalogue_fixtures.h"
 
 namespace pocsynth::catalog {

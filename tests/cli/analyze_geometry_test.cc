@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/mechanism_json.h"
-#include "engine/screw_check.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/numeric/screw_check.h"
 #include "tests/support/run_command.h"
 
 namespace pocsynth {

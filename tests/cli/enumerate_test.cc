@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/chain_notation.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_json.h"
 #include "tests/support/run_command.h"
 
 namespace pocsynth {

@@ -22,10 +22,10 @@
 #include "catalog/catalogue_reader.h"
 #include "catalog/database.h"
 #include "catalog/statement.h"
-#include "engine/chain_notation.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_notation.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_notation.h"
 #include "tests/support/run_command.h"
 
 namespace pocsynth {

@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "engine/animation_poses.h"
-#include "engine/mechanism_json.h"
+#include "draw/animation_poses.h"
+#include "engine/notation/mechanism_json.h"
 
 namespace pocsynth::draw {
 namespace {
@@ -19,10 +19,10 @@ struct Case {
   std::string base, platform;
 };
 
-std::vector<engine::MechanismGeometry> Frames(const engine::Mechanism& m, bool animate) {
-  const engine::Realisation display = engine::DisplayRealisation(m);
-  if (!animate) return {engine::PlaceAt(m, display)};
-  return engine::SampleAnimation(m, display, engine::kAnimationPoses, engine::kAnimationStep,
+std::vector<draw::MechanismGeometry> Frames(const engine::Mechanism& m, bool animate) {
+  const engine::Realisation display = draw::DisplayRealisation(m);
+  if (!animate) return {draw::PlaceAt(m, display)};
+  return draw::SampleAnimation(m, display, draw::kAnimationPoses, draw::kAnimationStep,
                                  display.seed)
       .frames;
 }

@@ -3,7 +3,7 @@
 // mechanisms the verdict matches an independent computation on the numeric
 // check's own realisation (the driven joints' columns removed from its
 // closure system).
-#include "engine/actuation.h"
+#include "engine/analysis/actuation.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -18,13 +18,13 @@
 #include <string>
 #include <vector>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/loop_kinematics.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/numeric/loop_kinematics.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/poc/mobility.h"
 
 namespace pocsynth::engine {
 namespace {

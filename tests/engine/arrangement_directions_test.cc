@@ -1,13 +1,13 @@
 // Output directions named by the base or platform plane (before "generic"):
 // Hunt's 3-RPS translates along the normal of its base plane (its R axes lie
 // in that plane, tangent to the base circle), which no joint axis gives.
-#include "engine/arrangement_directions.h"
+#include "engine/poc/arrangement_directions.h"
 
 #include <gtest/gtest.h>
 
-#include "engine/mechanism.h"
-#include "engine/mechanism_notation.h"
-#include "engine/mobility.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_notation.h"
+#include "engine/poc/mobility.h"
 
 namespace pocsynth::engine {
 namespace {

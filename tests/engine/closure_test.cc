@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_json.h"
 
 namespace pocsynth::engine {
 namespace {

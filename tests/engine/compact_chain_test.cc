@@ -2,9 +2,9 @@
 // texts, and the same closure as the canonical chain on a sample of legs.
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/leg_closure.h"
+#include "engine/model/leg_closure.h"
+#include "engine/notation/chain_notation.h"
 
 namespace pocsynth::engine {
 namespace {

@@ -1,14 +1,14 @@
 // Degenerate geometry: each kind flagged on a mechanism that has it (by its
 // construction), and none on literature mechanisms that are built and used.
-#include "engine/degenerate_geometry.h"
+#include "engine/analysis/degenerate_geometry.h"
 
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "engine/mechanism.h"
-#include "engine/mechanism_notation.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_notation.h"
 
 namespace pocsynth::engine {
 namespace {

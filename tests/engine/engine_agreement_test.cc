@@ -10,13 +10,13 @@
 #include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/engine_agreement.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/analysis/engine_agreement.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/poc/mobility.h"
 
 namespace pocsynth::engine {
 namespace {

@@ -2,8 +2,8 @@
 // rules' realisation, second-order shortcut) and the numeric route (another
 // realisation, the local dimension test only), against the issue's
 // literature cases.
-#include "engine/finite_mobility.h"
-#include "engine/finite_motion.h"
+#include "engine/numeric/finite_mobility.h"
+#include "engine/numeric/finite_motion.h"
 
 #include <gtest/gtest.h>
 
@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "engine/engine_agreement.h"
-#include "engine/geometric_realisation.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/analysis/engine_agreement.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/poc/mobility.h"
+#include "engine/realisation/geometric_realisation.h"
 
 namespace pocsynth::engine {
 namespace {

@@ -5,14 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/mobility.h"
-#include "engine/subspace.h"
-#include "engine/twist_space.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/numeric/twist_space.h"
+#include "engine/poc/mobility.h"
+#include "engine/numeric/subspace.h"
 
 namespace pocsynth::engine {
 namespace {

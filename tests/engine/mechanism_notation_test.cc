@@ -1,13 +1,13 @@
 // The notation `query` prints, read back: symmetric and mixed legs, presets,
 // errors with their position, and the printer and parser as inverses.
-#include "engine/mechanism_notation.h"
+#include "engine/notation/mechanism_notation.h"
 
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
 
 namespace pocsynth::engine {
 namespace {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/error.h"
-#include "engine/mechanism.h"
+#include "engine/model/mechanism.h"
 #include "enumerate/leg_generator.h"
 
 namespace pocsynth::engine {

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/chain_notation.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/poc/mobility.h"
 
 namespace pocsynth::engine {
 namespace {

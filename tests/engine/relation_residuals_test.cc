@@ -1,18 +1,18 @@
 // The declared relations as equations: they vanish on the realisation, their
 // Jacobian is the derivative of the residuals (against central differences),
 // and they tell relations the motion keeps from ones it breaks.
-#include "engine/relation_residuals.h"
+#include "engine/numeric/relation_residuals.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "engine/geometric_realisation.h"
-#include "engine/loop_kinematics.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/numeric/loop_kinematics.h"
 #include "engine/random.h"
+#include "engine/realisation/geometric_realisation.h"
 
 namespace pocsynth::engine {
 namespace {
@@ -145,7 +145,7 @@ TEST(RelationResiduals, ProjectionKeepsTheRelations) {
   JointVector keeping = RandomJoints(m.total_joints(), 31, 0.05);
   JointVector loose = keeping;
   LoopState state;
-  ASSERT_TRUE(kinematics.ProjectKeeping(keeping, state, relations));
+  ASSERT_TRUE(ProjectKeeping(kinematics, keeping, state, relations));
   EXPECT_EQ(FindViolatedRelation(m.closure(), kinematics.MovedAxes(state), 1e-9), "");
   EXPECT_GT(keeping.norm(), 1e-3);  // it moved
   ASSERT_TRUE(kinematics.Project(loose, state));

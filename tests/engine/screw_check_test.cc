@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/geometric_realisation.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/screw_check.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/realisation/geometric_realisation.h"
 
 // Suite names start with screw_check so that `ctest -R screw` selects them
 // (ctest matches the discovered gtest names, case-sensitively).

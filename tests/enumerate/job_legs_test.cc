@@ -8,13 +8,13 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
-#include "enumerate/job_legs.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/poc/mobility.h"
 #include "enumerate/item_analysis.h"
+#include "enumerate/job_legs.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/work_item.h"
 

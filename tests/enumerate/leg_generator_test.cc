@@ -16,14 +16,14 @@
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/geometric_realisation.h"
-#include "engine/leg_closure.h"
-#include "engine/loop_kinematics.h"
-#include "engine/mechanism.h"
-#include "engine/mobility.h"
-#include "engine/screw_check.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/chain_notation.h"
+#include "engine/numeric/loop_kinematics.h"
+#include "engine/numeric/screw_check.h"
+#include "engine/poc/mobility.h"
+#include "engine/realisation/geometric_realisation.h"
 #include "enumerate/leg_generator.h"
 
 namespace pocsynth::enumerate {

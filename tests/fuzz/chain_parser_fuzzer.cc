@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "engine/chain_notation.h"
 #include "engine/check.h"
 #include "engine/error.h"
-#include "engine/leg_closure.h"
+#include "engine/model/leg_closure.h"
+#include "engine/notation/chain_notation.h"
 #include "tests/fuzz/leg_round_trip.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

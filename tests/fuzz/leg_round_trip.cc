@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/chain_notation.h"
 #include "engine/error.h"
-#include "engine/leg_closure.h"
+#include "engine/model/leg_closure.h"
+#include "engine/notation/chain_notation.h"
 
 namespace pocsynth::fuzz {
 

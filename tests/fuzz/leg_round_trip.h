@@ -2,7 +2,7 @@
 // chain and its closed matrix unchanged.
 #pragma once
 
-#include "engine/closure.h"
+#include "engine/model/closure.h"
 
 namespace pocsynth::fuzz {
 

@@ -6,10 +6,10 @@
 #include <utility>
 
 #include "engine/error.h"
-#include "engine/leg_closure.h"
-#include "engine/mechanism.h"
-#include "engine/mechanism_json.h"
-#include "engine/mobility.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/poc/mobility.h"
 #include "tests/fuzz/leg_round_trip.h"
 
 namespace {

@@ -15,10 +15,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/actuation.h"
-#include "engine/mechanism_geometry.h"
-#include "engine/mobility.h"
-#include "engine/mechanism_json.h"
+#include "draw/mechanism_geometry.h"
+#include "engine/notation/mechanism_json.h"
+#include "engine/analysis/actuation.h"
+#include "engine/poc/mobility.h"
 
 #ifdef POCSYNTH_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -71,7 +71,7 @@ class MjcfReference : public ::testing::TestWithParam<Reference> {};
 
 TEST_P(MjcfReference, OneBodyAndJointPerJointAndOneWeldPerExtraLeg) {
   const engine::Mechanism m(engine::ParseMechanismJson(GetParam().json, GetParam().name));
-  const std::string xml = MjcfModel(m, engine::DisplayRealisation(m));
+  const std::string xml = MjcfModel(m, draw::DisplayRealisation(m));
   EXPECT_EQ(Count(xml, "<joint name="), m.total_joints());
   EXPECT_EQ(Count(xml, "type=\"hinge\"") + Count(xml, "type=\"slide\""), m.total_joints());
   EXPECT_EQ(Count(xml, "<weld "), m.leg_count() - 1);
@@ -89,7 +89,7 @@ TEST_P(MjcfReference, MotorsDriveTheBestActuationScheme) {
   if (schemes.schemes.empty()) GTEST_SKIP() << "no valid actuation scheme";
   MjcfOptions options;
   options.actuated = schemes.schemes.front();
-  const std::string xml = MjcfModel(m, engine::DisplayRealisation(m), options);
+  const std::string xml = MjcfModel(m, draw::DisplayRealisation(m), options);
   // One motor per platform DOF, each on a joint of the model.
   EXPECT_EQ(Count(xml, "<motor "), poc.t + poc.r);
   for (const engine::JointRef& ref : options.actuated) {
@@ -119,7 +119,7 @@ TEST_P(MjcfReference, MujocoMobilityIsThePublishedDof) {
                            ".xml";
   {
     std::ofstream out(path);
-    out << MjcfModel(m, engine::DisplayRealisation(m));
+    out << MjcfModel(m, draw::DisplayRealisation(m));
   }
   char error[1000] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);

@@ -1,0 +1,94 @@
+// The analysis sequence, and the summary filled from its parts.
+#include "engine/analysis/mechanism_analysis.h"
+
+#include <algorithm>
+
+#include "engine/analysis/engine_agreement.h"
+
+namespace pocsynth::engine {
+
+MechanismSummary SummaryOf(const PocResult& poc, const NumericResult* numeric,
+                           const ActuationSchemes* schemes, const DegenerateGeometry* degenerate) {
+  MechanismSummary out;
+  out.dof = poc.dof;
+  out.t = poc.t;
+  out.r = poc.r;
+  for (const LoopResult& loop : poc.loops) out.loop_xi.push_back(loop.xi());
+  out.status = poc.status;
+  const FiniteMobility& m = poc.mobility;
+  out.mobility = {m.mobility_class, m.instantaneous_dof, m.instantaneous_t, m.instantaneous_r,
+                  m.internal_dof, m.pure, m.decided, m.leaves_mode, m.keeps_relations};
+  if (numeric != nullptr) {
+    out.numeric = NumericSummary{numeric->dof,          numeric->t,
+                                 numeric->r,            numeric->full_cycle,
+                                 EnginesAgree(poc, *numeric), numeric->status,
+                                 EnginesComparable(poc, *numeric)};
+  }
+  if (schemes != nullptr) {
+    ActuationSummary actuation;
+    actuation.decided = schemes->decided;
+    if (schemes->decided) {
+      actuation.schemes = std::min(schemes->count, kMaxStoredSchemes);
+      if (!schemes->schemes.empty()) actuation.best = PackScheme(schemes->schemes.front());
+    }
+    out.actuation = actuation;
+  }
+  if (degenerate != nullptr) {
+    DegeneracySummary degeneracy;
+    for (const Degeneracy& found : degenerate->found) {
+      degeneracy.kinds |= static_cast<std::uint8_t>(1u << static_cast<int>(found.kind));
+    }
+    out.degeneracy = degeneracy;
+  }
+  return out;
+}
+
+MechanismAnalysis AnalyseMechanism(const Mechanism& mechanism, const AnalysisOptions& options) {
+  MechanismAnalysis out;
+  out.geometry = RealiseGeometry(mechanism, kDefaultPocSeed);
+  out.poc = AnalyzePoc(mechanism, out.geometry, options.name_directions, options.finite_mobility);
+  const bool mobile_first_order = out.poc.mobility.instantaneous_dof > 0;
+  const auto runs = [](RunWhen when, bool condition) {
+    return when == RunWhen::kAlways || (when == RunWhen::kIfMobile && condition);
+  };
+  if (runs(options.numeric_check, mobile_first_order)) {
+    out.numeric = CheckNumerically(mechanism);
+  }
+  if (runs(options.actuation, out.numeric.has_value())) {
+    out.schemes = ActuationAnalysis(mechanism, out.geometry, out.poc).Schemes(
+        options.listed_schemes);
+  }
+  if (runs(options.degeneracy, out.poc.dof > 0)) {
+    out.degenerate = FindDegenerateGeometry(mechanism);
+  }
+  out.summary = SummaryOf(out.poc, out.numeric ? &*out.numeric : nullptr,
+                          out.schemes ? &*out.schemes : nullptr,
+                          out.degenerate ? &*out.degenerate : nullptr);
+  return out;
+}
+
+const char* SummaryPartName(SummaryPart part) {
+  switch (part) {
+    case SummaryPart::kPoc: return "POC result";
+    case SummaryPart::kNumeric: return "numeric check";
+    case SummaryPart::kActuation: return "actuation";
+    case SummaryPart::kDegeneracy: return "degenerate geometry";
+  }
+  return "?";
+}
+
+std::optional<SummaryPart> FirstDifference(const MechanismSummary& fresh,
+                                           const MechanismSummary& stored) {
+  if (fresh.dof != stored.dof || fresh.t != stored.t || fresh.r != stored.r ||
+      fresh.loop_xi != stored.loop_xi || fresh.status != stored.status ||
+      fresh.mobility != stored.mobility) {
+    return SummaryPart::kPoc;
+  }
+  const auto differ = [](const auto& a, const auto& b) { return a && b && *a != *b; };
+  if (differ(fresh.numeric, stored.numeric)) return SummaryPart::kNumeric;
+  if (differ(fresh.actuation, stored.actuation)) return SummaryPart::kActuation;
+  if (differ(fresh.degeneracy, stored.degeneracy)) return SummaryPart::kDegeneracy;
+  return std::nullopt;
+}
+
+}  // namespace pocsynth::engine

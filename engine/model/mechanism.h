@@ -1,0 +1,64 @@
+// A closed mechanism: every joint of every leg in one relation closure, with
+// the base and platform arrangements joining the legs.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/model/closed_leg.h"
+#include "engine/model/closure.h"
+#include "engine/model/leg_closure.h"  // LegClauseClosure, the leg part of a mechanism
+#include "engine/model/topology.h"
+
+namespace pocsynth::engine {
+
+class Mechanism {
+ public:
+  /// Closes the spec. Throws InvalidMechanism on contradictions, a bad
+  /// arrangement matrix, or a size mismatch with the number of legs.
+  explicit Mechanism(MechanismSpec spec);
+  /// A mechanism of closed legs that many mechanisms share (an enumeration's
+  /// leg table, a catalogue scan's legs): the legs are referenced, not
+  /// copied, so they must outlive the mechanism, and not closed again; only
+  /// the arrangements are added to their clause closures. The same closure
+  /// as Mechanism(MechanismSpec) of their specs.
+  Mechanism(const std::vector<const ClosedLeg*>& legs, Arrangement base, Arrangement platform,
+            std::string name = {});
+
+  const std::string& name() const { return name_; }
+  const LegSpec& leg(int l) const { return *legs_[l]; }
+  const Arrangement& base() const { return base_; }
+  const Arrangement& platform() const { return platform_; }
+  const Closure& closure() const { return closure_; }
+  int leg_count() const { return static_cast<int>(legs_.size()); }
+  int joint_count(int leg) const { return static_cast<int>(legs_[leg]->joints.size()); }
+  int total_joints() const { return closure_.size(); }
+  /// Global index (in the closure) of joint `joint` of leg `leg`.
+  int Global(int leg, int joint) const { return offsets_[leg] + joint; }
+  JointRef RefOf(int global) const;
+
+ private:
+  using LegRefs = std::vector<const LegSpec*>;
+  // Checks the sizes, fills `offsets`, returns the joint types and names.
+  static std::pair<std::vector<JointType>, std::vector<std::string>> Layout(
+      const LegRefs& legs, std::vector<int>* offsets, bool with_names);
+  static Closure MakeClosure(const LegRefs& legs, std::vector<int>* offsets);
+  static LegRefs RefsOf(const std::vector<LegSpec>& legs);
+  static LegRefs RefsOf(const std::vector<const ClosedLeg*>& legs);
+  static Closure UnionOf(const std::vector<const ClosedLeg*>& legs);
+  void ApplyArrangement(const Arrangement& arrangement, bool last_joint);
+
+  std::string name_;
+  // The legs of a spec given by value (shared by copies, so that legs_
+  // stays valid); empty for closed legs, which the caller owns.
+  std::shared_ptr<const std::vector<LegSpec>> owned_legs_;
+  LegRefs legs_;
+  Arrangement base_;
+  Arrangement platform_;
+  std::vector<int> offsets_;
+  Closure closure_;
+};
+
+}  // namespace pocsynth::engine

@@ -1,0 +1,33 @@
+// The one-line mechanism notation that `pocsynth query` prints
+// ("3-R||R||R||P, base coplanar", "U-P-S x3 + U_|_P, platform concurrent"),
+// read back into a mechanism spec.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/model/topology.h"
+
+namespace pocsynth::engine {
+
+/// Parses `LEGS[, base PRESET][, platform PRESET]`, where LEGS is one of
+///  - `N-CHAIN`: N (1..6) copies of one leg ("3-U-P-S");
+///  - `CHAIN [xN] + CHAIN [xN] ...`: legs in order, each run of N copies
+///    written once ("R_|_R-P-R*R*R x3 + R_|_R_|_P");
+///  - `CHAIN`: one leg.
+/// Chains are those of ParseChain (legs are labelled "leg 1", ...); presets
+/// are the names of mechanism-format.md section 4. Throws InvalidMechanism
+/// naming the 1-based character offset in `text` (or the leg and its own
+/// offset for an error inside a chain).
+MechanismSpec ParseMechanismNotation(std::string_view text);
+
+/// The notation of legs given by their chains, leg 1 first: "<k>-<chain>"
+/// when every chain is the same text, else runs of equal chains as
+/// "<chain> x<n>" joined by " + "; then ", base <preset>" and ", platform
+/// <preset>" for a preset that is not general. kMatrix is not writable:
+/// returns an empty string.
+std::string FormatMechanismNotation(const std::vector<std::string>& chains,
+                                    ArrangementPreset base, ArrangementPreset platform);
+
+}  // namespace pocsynth::engine
