@@ -139,8 +139,8 @@ void AddQuery(CLI::App& app, Commands& c) {
   c.query_cmd->add_option("--base", c.query.base, "base preset, e.g. coplanar (empty: any)");
   c.query_cmd->add_option("--platform", c.query.platform, "platform preset (empty: any)");
   c.query_cmd->add_flag("--all", c.query.all,
-                      "every stored row (default: only mobile, regular rows free of degenerate "
-                      "geometry)");
+                      "every stored row (default: the listed rows: mobile, decided, regular, free of "
+                      "degenerate geometry; --csv and --json say listed and hidden_reason per row)");
   c.query_cmd->add_flag("--pure", c.query.pure,
                       "only rows whose platform motion is a displacement subgroup (pure)");
   c.query_cmd->add_option("--actuated", c.query.actuated,

@@ -52,10 +52,10 @@ LegTable LegTableOf(const std::vector<GeneratedLeg>& legs) {
   return table;
 }
 
-engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table) {
+std::optional<engine::Mechanism> MechanismOf(const WorkItem& item, const LegTable& table) {
   std::vector<const engine::ClosedLeg*> legs;
   for (int l = 0; l < item.leg_count; ++l) legs.push_back(&table.legs[item.legs[l]]);
-  return engine::Mechanism(legs, {item.base, {}, "base"}, {item.platform, {}, "platform"});
+  return engine::Mechanism::TryOf(legs, {item.base, {}, "base"}, {item.platform, {}, "platform"});
 }
 
 AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
@@ -63,12 +63,22 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
   AnalysedItem out;
   out.item = item;
   if (item.leg_count == 0) return out;
+  // Presets that contradict the legs, and relations that no geometry
+  // satisfies, are expected outcomes (a quarter of the 5-joint candidates):
+  // values on this path, never formatted messages or exceptions.
+  out.outcome = Outcome::kInvalid;
+  const std::optional<engine::Mechanism> mechanism = MechanismOf(item, table);
+  if (!mechanism) return out;
   try {
-    const engine::Mechanism mechanism = MechanismOf(item, table);
-    out.closure_signature = ClosureSignature(mechanism);
-    out.summary = engine::AnalyseMechanism(mechanism, options).summary;
+    std::optional<engine::MechanismAnalysis> analysis =
+        engine::TryAnalyseMechanism(*mechanism, options);
+    if (!analysis) return out;
+    out.closure_signature = ClosureSignature(*mechanism);
+    out.summary = std::move(analysis->summary);
     out.outcome = Outcome::kAnalysed;
   } catch (const InvalidMechanism&) {
+    // Only where a later realisation (the numeric check's own seeds) finds
+    // no geometry after the POC route's did.
     out.outcome = Outcome::kInvalid;
   }
   return out;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,8 +52,9 @@ struct AnalysedItem {
 };
 
 /// The mechanism of an item: references to its legs in the table (which
-/// must outlive it), and its presets.
-engine::Mechanism MechanismOf(const WorkItem& item, const LegTable& table);
+/// must outlive it), and its presets; nullopt where the presets contradict
+/// the legs.
+std::optional<engine::Mechanism> MechanismOf(const WorkItem& item, const LegTable& table);
 
 AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
                          const AnalysisOptions& options);

@@ -209,16 +209,11 @@ std::string NonCanonicalIntersection(const Closure& c, const TopologyMatrix& mat
 }
 
 // The POC engine's realisation of a closed leg; nothing when no geometry
-// satisfies its closure (RealiseGeometry's one exception, for a closure
-// that is consistent as relations but not as geometry).
+// satisfies its closure (a closure that is consistent as relations but not
+// as geometry).
 std::optional<engine::Realisation> Realise(const engine::Mechanism& leg,
                                            std::string* why = nullptr) {
-  try {
-    return engine::RealiseGeometry(leg, engine::kDefaultPocSeed);
-  } catch (const InvalidMechanism& e) {
-    if (why != nullptr) *why = e.what();
-    return std::nullopt;
-  }
+  return engine::TryRealiseGeometry(leg, engine::kDefaultPocSeed, why);
 }
 
 // A common-point or coplanar class that the other relations already imply,

@@ -3,6 +3,7 @@
 #include "engine/analysis/degenerate_geometry.h"
 
 #include <map>
+#include <optional>
 #include <set>
 
 #include <Eigen/Core>
@@ -120,13 +121,9 @@ void FindIdleJoints(const Mechanism& mechanism, std::uint64_t seed, DegenerateGe
   }
   const int n = mechanism.total_joints();
   for (int attempt = 0; attempt < kIdleAttempts; ++attempt, seed = DeriveSeed(seed, attempt)) {
-    Realisation realisation;
-    try {
-      realisation = RealiseGeometry(mechanism, seed);
-    } catch (const InvalidMechanism& e) {
-      out.idle_detail = e.what();
-      return;
-    }
+    std::optional<Realisation> realised = TryRealiseGeometry(mechanism, seed, &out.idle_detail);
+    if (!realised) return;
+    const Realisation& realisation = *realised;
     if (!realisation.generic) {
       out.idle_detail = "no generic geometry: " + realisation.non_generic;
       return;

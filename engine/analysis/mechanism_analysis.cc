@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "engine/analysis/engine_agreement.h"
+#include "engine/error.h"
 
 namespace pocsynth::engine {
 
@@ -44,8 +45,19 @@ MechanismSummary SummaryOf(const PocResult& poc, const NumericResult* numeric,
 }
 
 MechanismAnalysis AnalyseMechanism(const Mechanism& mechanism, const AnalysisOptions& options) {
+  std::string why;
+  std::optional<MechanismAnalysis> analysis = TryAnalyseMechanism(mechanism, options, &why);
+  if (!analysis) throw InvalidMechanism(why);
+  return std::move(*analysis);
+}
+
+std::optional<MechanismAnalysis> TryAnalyseMechanism(const Mechanism& mechanism,
+                                                     const AnalysisOptions& options,
+                                                     std::string* why) {
+  std::optional<Realisation> geometry = TryRealiseGeometry(mechanism, kDefaultPocSeed, why);
+  if (!geometry) return std::nullopt;
   MechanismAnalysis out;
-  out.geometry = RealiseGeometry(mechanism, kDefaultPocSeed);
+  out.geometry = std::move(*geometry);
   out.poc = AnalyzePoc(mechanism, out.geometry, options.name_directions, options.finite_mobility);
   const bool mobile_first_order = out.poc.mobility.instantaneous_dof > 0;
   const auto runs = [](RunWhen when, bool condition) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "engine/analysis/mechanism_summary.h"
 #include "engine/model/mechanism.h"
@@ -55,6 +56,13 @@ struct MechanismAnalysis {
 /// Runs the sequence on `mechanism`. Throws InvalidMechanism when no geometry
 /// realises its relations.
 MechanismAnalysis AnalyseMechanism(const Mechanism& mechanism, const AnalysisOptions& options);
+/// The same where no geometry realising the relations is an expected outcome
+/// (an enumeration): nullopt, with the message in `why` if given. Throws
+/// InvalidMechanism only where a later realisation (the numeric check's own
+/// seeds) finds none after the POC route's did.
+std::optional<MechanismAnalysis> TryAnalyseMechanism(const Mechanism& mechanism,
+                                                     const AnalysisOptions& options,
+                                                     std::string* why = nullptr);
 
 /// The summary of given parts (the stored form: scheme counts saturate at
 /// kMaxStoredSchemes).

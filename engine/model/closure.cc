@@ -275,19 +275,26 @@ void Closure::Add(int a, int b, Relation relation, const std::string& where) {
   ThrowOn(TryAdd(a, b, relation, where, &why), why);
 }
 
-void Closure::AddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
-                             const std::vector<std::pair<int, int>>& not_parallel,
-                             const std::string& where) {
+bool Closure::TryAddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
+                                const std::vector<std::pair<int, int>>& not_parallel,
+                                const std::string& where, std::string* why) {
   const Stated stated{Stated::Kind::kArrangement, relation, 0, 0, &pairs};
-  std::string why;
   bool changed = false;
   for (const auto& [a, b] : pairs) {
     Conflict conflict;
     changed |= Apply(a, b, relation, &conflict);
-    ThrowOn(Report(where, stated, conflict, &why), why);
+    if (!Report(where, stated, conflict, why)) return false;
   }
   for (const auto& pair : not_parallel) not_parallel_.push_back(pair);
-  if (changed || !not_parallel.empty()) ThrowOn(Report(where, stated, Saturate(), &why), why);
+  if (changed || !not_parallel.empty()) return Report(where, stated, Saturate(), why);
+  return true;
+}
+
+void Closure::AddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
+                             const std::vector<std::pair<int, int>>& not_parallel,
+                             const std::string& where) {
+  std::string why;
+  ThrowOn(TryAddArrangement(pairs, relation, not_parallel, where, &why), why);
 }
 
 void Closure::RequireNotParallel(int a, int b, const std::string& where) {

@@ -59,6 +59,11 @@ class Closure {
   void AddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
                       const std::vector<std::pair<int, int>>& not_parallel,
                       const std::string& where);
+  /// AddArrangement without an exception, as TryAdd: false on a
+  /// contradiction, with AddArrangement's message in `why` if given.
+  bool TryAddArrangement(const std::vector<std::pair<int, int>>& pairs, Relation relation,
+                         const std::vector<std::pair<int, int>>& not_parallel,
+                         const std::string& where, std::string* why = nullptr);
   /// States that the directions of a and b are not parallel (coplanar preset).
   void RequireNotParallel(int a, int b, const std::string& where);
   /// Called once every relation is stated: assumes the axes of a coplanar

@@ -11,6 +11,16 @@ namespace pocsynth::engine {
 
 namespace {
 
+// An arrangement that cannot be stated: its message where asked for.
+bool Fail(std::string* why, std::string message) {
+  if (why != nullptr) *why = std::move(message);
+  return false;
+}
+
+}  // namespace
+
+namespace {
+
 // The first joint with every other: enough for an equivalence relation.
 std::vector<std::pair<int, int>> Star(const std::vector<int>& joints) {
   std::vector<std::pair<int, int>> pairs;
@@ -99,22 +109,37 @@ Mechanism::Mechanism(MechanismSpec spec)
       closure_.Add(Global(l, clause.a), Global(l, clause.b), clause.relation, clause.where);
     }
   }
-  ApplyArrangement(base_, /*last_joint=*/false);
-  ApplyArrangement(platform_, /*last_joint=*/true);
-  closure_.Finalize();
+  std::string why;
+  if (!Finish(&why)) throw InvalidMechanism(why);
 }
 
 // Layout checks the sizes (and fills offsets_) before the union is built.
-Mechanism::Mechanism(const std::vector<const ClosedLeg*>& legs, Arrangement base,
+Mechanism::Mechanism(Unfinished, const std::vector<const ClosedLeg*>& legs, Arrangement base,
                      Arrangement platform, std::string name)
     : name_(std::move(name)),
       legs_(RefsOf(legs)),
       base_(std::move(base)),
       platform_(std::move(platform)),
-      closure_((Layout(legs_, &offsets_, /*with_names=*/false), UnionOf(legs))) {
-  ApplyArrangement(base_, /*last_joint=*/false);
-  ApplyArrangement(platform_, /*last_joint=*/true);
-  closure_.Finalize();
+      closure_((Layout(legs_, &offsets_, /*with_names=*/false), UnionOf(legs))) {}
+
+Mechanism::Mechanism(const std::vector<const ClosedLeg*>& legs, Arrangement base,
+                     Arrangement platform, std::string name)
+    : Mechanism(Unfinished{}, legs, std::move(base), std::move(platform), std::move(name)) {
+  std::string why;
+  if (!Finish(&why)) throw InvalidMechanism(why);
+}
+
+std::optional<Mechanism> Mechanism::TryOf(const std::vector<const ClosedLeg*>& legs,
+                                          Arrangement base, Arrangement platform,
+                                          std::string name, std::string* why) {
+  Mechanism mechanism(Unfinished{}, legs, std::move(base), std::move(platform), std::move(name));
+  if (!mechanism.Finish(why)) return std::nullopt;
+  return mechanism;
+}
+
+bool Mechanism::Finish(std::string* why) {
+  return TryApplyArrangement(base_, /*last_joint=*/false, why) &&
+         TryApplyArrangement(platform_, /*last_joint=*/true, why) && closure_.TryFinalize(why);
 }
 
 JointRef Mechanism::RefOf(int global) const {
@@ -124,49 +149,47 @@ JointRef Mechanism::RefOf(int global) const {
   return {0, global};
 }
 
-void Mechanism::ApplyArrangement(const Arrangement& arrangement, bool last_joint) {
+bool Mechanism::TryApplyArrangement(const Arrangement& arrangement, bool last_joint,
+                                    std::string* why) {
   const int k = leg_count();
-  if (k < 2 && arrangement.preset != ArrangementPreset::kMatrix) return;  // nothing to relate
+  if (k < 2 && arrangement.preset != ArrangementPreset::kMatrix) return true;  // nothing to relate
   std::vector<int> joints;
   for (int l = 0; l < k; ++l) joints.push_back(Global(l, last_joint ? joint_count(l) - 1 : 0));
   const std::string& where = arrangement.where;
   switch (arrangement.preset) {
     case ArrangementPreset::kGeneral:
-      return;
+      return true;
     case ArrangementPreset::kParallel:
-      closure_.AddArrangement(Star(joints), Relation::kParallel, {}, where);
-      return;
+      return closure_.TryAddArrangement(Star(joints), Relation::kParallel, {}, where, why);
     case ArrangementPreset::kConcurrent:
-      closure_.AddArrangement(Star(joints), Relation::kCommonPoint, {}, where + " (concurrent)");
-      return;
+      return closure_.TryAddArrangement(Star(joints), Relation::kCommonPoint, {},
+                                        where + " (concurrent)", why);
     case ArrangementPreset::kCoplanar:
-      closure_.AddArrangement(Star(joints), Relation::kCoplanar, AllPairs(joints),
-                              where + " (coplanar)");
-      return;
+      return closure_.TryAddArrangement(Star(joints), Relation::kCoplanar, AllPairs(joints),
+                                        where + " (coplanar)", why);
     case ArrangementPreset::kOrthogonal:
       if (k > 3) {
-        throw InvalidMechanism(fmt::format(
+        return Fail(why, fmt::format(
             "{}: preset 'orthogonal' needs at most 3 legs, the mechanism has {}", where, k));
       }
-      closure_.AddArrangement(AllPairs(joints), Relation::kPerpendicular, {},
-                              where + " (orthogonal)");
-      return;
+      return closure_.TryAddArrangement(AllPairs(joints), Relation::kPerpendicular, {},
+                                        where + " (orthogonal)", why);
     case ArrangementPreset::kMatrix: {
       const auto& m = arrangement.matrix;
       if (static_cast<int>(m.size()) != k) {
-        throw InvalidMechanism(fmt::format("{}: matrix has {} rows, the mechanism has {} legs",
+        return Fail(why, fmt::format("{}: matrix has {} rows, the mechanism has {} legs",
                                            where, m.size(), k));
       }
       for (int i = 0; i < k; ++i) {
         if (static_cast<int>(m[i].size()) != k) {
-          throw InvalidMechanism(fmt::format("{}: matrix row {} has {} entries, expected {}",
+          return Fail(why, fmt::format("{}: matrix row {} has {} entries, expected {}",
                                              where, i + 1, m[i].size(), k));
         }
       }
       for (int i = 0; i < k; ++i) {
         const int expected = JointCode(closure_.type(joints[i]));
         if (m[i][i] != 0 && m[i][i] != expected) {
-          throw InvalidMechanism(fmt::format(
+          return Fail(why, fmt::format(
               "{}: row {}, column {}: joint code {} does not match leg {}'s {} joint ({})",
               where, i + 1, i + 1, m[i][i], i + 1, last_joint ? "last" : "first", expected));
         }
@@ -174,20 +197,21 @@ void Mechanism::ApplyArrangement(const Arrangement& arrangement, bool last_joint
           if (i == j) continue;
           const std::string cell = fmt::format("{}: row {}, column {}", where, i + 1, j + 1);
           if (m[i][j] < 0 || m[i][j] > 5) {
-            throw InvalidMechanism(
-                fmt::format("{}: relation code {} is not one of 0..5", cell, m[i][j]));
+            return Fail(why, fmt::format("{}: relation code {} is not one of 0..5", cell, m[i][j]));
           }
           if (m[j][i] != m[i][j]) {
-            throw InvalidMechanism(fmt::format("{}: matrix is not symmetric", cell));
+            return Fail(why, fmt::format("{}: matrix is not symmetric", cell));
           }
-          if (j > i) {
-            closure_.Add(joints[i], joints[j], static_cast<Relation>(m[i][j]), cell);
+          if (j > i &&
+              !closure_.TryAdd(joints[i], joints[j], static_cast<Relation>(m[i][j]), cell, why)) {
+            return false;
           }
         }
       }
-      return;
+      return true;
     }
   }
+  return true;
 }
 
 }  // namespace pocsynth::engine

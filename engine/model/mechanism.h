@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,12 @@ class Mechanism {
   /// as Mechanism(MechanismSpec) of their specs.
   Mechanism(const std::vector<const ClosedLeg*>& legs, Arrangement base, Arrangement platform,
             std::string name = {});
+  /// The same without an exception for arrangements that contradict the
+  /// legs (an expected outcome of an enumeration, not an error): nullopt,
+  /// with the constructor's message in `why` if given (formatted only then).
+  static std::optional<Mechanism> TryOf(const std::vector<const ClosedLeg*>& legs,
+                                        Arrangement base, Arrangement platform,
+                                        std::string name = {}, std::string* why = nullptr);
 
   const std::string& name() const { return name_; }
   const LegSpec& leg(int l) const { return *legs_[l]; }
@@ -48,7 +55,14 @@ class Mechanism {
   static LegRefs RefsOf(const std::vector<LegSpec>& legs);
   static LegRefs RefsOf(const std::vector<const ClosedLeg*>& legs);
   static Closure UnionOf(const std::vector<const ClosedLeg*>& legs);
-  void ApplyArrangement(const Arrangement& arrangement, bool last_joint);
+  // The closed legs' union, before the arrangements (TryOf, and the
+  // constructor of closed legs).
+  struct Unfinished {};
+  Mechanism(Unfinished, const std::vector<const ClosedLeg*>& legs, Arrangement base,
+            Arrangement platform, std::string name);
+  // States the arrangements and finalizes; false on a contradiction.
+  bool Finish(std::string* why);
+  bool TryApplyArrangement(const Arrangement& arrangement, bool last_joint, std::string* why);
 
   std::string name_;
   // The legs of a spec given by value (shared by copies, so that legs_

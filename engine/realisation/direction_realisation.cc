@@ -117,7 +117,8 @@ bool IsGeneric(const Closure& closure, const std::vector<Eigen::Vector3d>& vecto
 
 }  // namespace
 
-DirectionRealisation RealiseDirections(const Closure& closure, std::uint64_t seed) {
+std::optional<DirectionRealisation> TryRealiseDirections(const Closure& closure,
+                                                         std::uint64_t seed, std::string* why) {
   Random rng(seed);
   DirectionRealisation result;
   result.node.assign(closure.DirectionNodeCount(), Eigen::Vector3d::Zero());
@@ -137,10 +138,20 @@ DirectionRealisation RealiseDirections(const Closure& closure, std::uint64_t see
   // Either no geometry exists, or every one needs a parallelism that is not
   // stated (the relations leave a choice the construction did not take):
   // the message says both, as this code cannot tell them apart.
-  throw InvalidMechanism(
-      "mechanism: no directions satisfy the perpendicularities in general position (a "
-      "direction would have to be perpendicular to three independent ones); if a geometry "
-      "exists it needs two axes parallel that no relation states - state it");
+  if (why != nullptr) {
+    *why =
+        "mechanism: no directions satisfy the perpendicularities in general position (a "
+        "direction would have to be perpendicular to three independent ones); if a geometry "
+        "exists it needs two axes parallel that no relation states - state it";
+  }
+  return std::nullopt;
+}
+
+DirectionRealisation RealiseDirections(const Closure& closure, std::uint64_t seed) {
+  std::string why;
+  std::optional<DirectionRealisation> directions = TryRealiseDirections(closure, seed, &why);
+  if (!directions) throw InvalidMechanism(why);
+  return std::move(*directions);
 }
 
 }  // namespace pocsynth::engine

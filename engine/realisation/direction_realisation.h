@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,5 +34,11 @@ struct DirectionRealisation {
 /// satisfies the perpendicularities (a class would need a direction normal to
 /// three independent ones).
 DirectionRealisation RealiseDirections(const Closure& closure, std::uint64_t seed);
+/// The same without an exception where no directions exist (an expected
+/// outcome of an enumeration): nullopt, with RealiseDirections' message in
+/// `why` if given.
+std::optional<DirectionRealisation> TryRealiseDirections(const Closure& closure,
+                                                         std::uint64_t seed,
+                                                         std::string* why = nullptr);
 
 }  // namespace pocsynth::engine

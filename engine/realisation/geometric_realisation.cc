@@ -457,14 +457,17 @@ std::vector<Axis> RealisePoints(const Closure& closure, const DirectionRealisati
 
 }  // namespace
 
-Realisation RealiseGeometry(const Mechanism& mechanism, std::uint64_t seed) {
+std::optional<Realisation> TryRealiseGeometry(const Mechanism& mechanism, std::uint64_t seed,
+                                              std::string* why) {
   const Closure& closure = mechanism.closure();
   std::string violation;
   Realisation last_valid;
   bool any_valid = false;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const std::uint64_t sample_seed = DeriveSeed(seed, attempt);
-    DirectionRealisation directions = RealiseDirections(closure, sample_seed);
+    std::optional<DirectionRealisation> realised = TryRealiseDirections(closure, sample_seed, why);
+    if (!realised) return std::nullopt;
+    DirectionRealisation& directions = *realised;
     Random rng(DeriveSeed(sample_seed, 0x9017));
     Realisation realisation;
     realisation.seed = seed;
@@ -483,8 +486,17 @@ Realisation RealiseGeometry(const Mechanism& mechanism, std::uint64_t seed) {
     if (!directions.generic) break;
   }
   if (any_valid) return last_valid;
-  throw InvalidMechanism(
-      fmt::format("mechanism: no geometry satisfies the relations ({})", violation));
+  if (why != nullptr) {
+    *why = fmt::format("mechanism: no geometry satisfies the relations ({})", violation);
+  }
+  return std::nullopt;
+}
+
+Realisation RealiseGeometry(const Mechanism& mechanism, std::uint64_t seed) {
+  std::string why;
+  std::optional<Realisation> realisation = TryRealiseGeometry(mechanism, seed, &why);
+  if (!realisation) throw InvalidMechanism(why);
+  return std::move(*realisation);
 }
 
 }  // namespace pocsynth::engine

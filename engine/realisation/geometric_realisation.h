@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,11 @@ struct Realisation {
 /// again. Reproducible for a given seed. Throws InvalidMechanism when no
 /// sample satisfies the closure (no geometry exists).
 Realisation RealiseGeometry(const Mechanism& mechanism, std::uint64_t seed);
+/// The same without an exception where no geometry exists (an expected
+/// outcome of an enumeration): nullopt, with RealiseGeometry's message in
+/// `why` if given (formatted only then).
+std::optional<Realisation> TryRealiseGeometry(const Mechanism& mechanism, std::uint64_t seed,
+                                              std::string* why = nullptr);
 
 /// Residual below which a declared relation still holds after the walk: the
 /// moved axes carry the closure residual (1e-12) amplified by a few joint

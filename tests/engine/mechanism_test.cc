@@ -9,6 +9,7 @@
 
 #include "engine/error.h"
 #include "engine/model/mechanism.h"
+#include "engine/realisation/geometric_realisation.h"
 #include "enumerate/leg_generator.h"
 
 namespace pocsynth::engine {
@@ -107,6 +108,62 @@ TEST_F(MechanismConstruction, LegClosuresGiveTheSameClosureAsStatingEveryClause)
   // Both outcomes must occur, or the comparison proves little.
   EXPECT_GT(compared, 1000);
   EXPECT_GT(invalid, 100);
+}
+
+TEST_F(MechanismConstruction, QuietConstructionAndRealisationAreTheThrowingOnesWithoutTheException) {
+  // The enumerator's path (Mechanism::TryOf, TryRealiseGeometry) must fail
+  // exactly where the throwing one does, with its message, and otherwise give
+  // the same closure and the same realisation. k = 4 reaches the orthogonal
+  // preset's leg limit, a fourth kind of refusal.
+  int compared = 0, contradictions = 0, no_geometry = 0;
+  for (const auto* leg : Sample()) {
+    const ClosedLeg closed = CloseLegOnce(leg->matrix, "leg", leg->t, leg->r);
+    for (int k : {2, 3, 4}) {
+      const std::vector<const ClosedLeg*> parts(k, &closed);
+      for (ArrangementPreset base : kPresets) {
+        for (ArrangementPreset platform : kPresets) {
+          const Arrangement b{base, {}, "base"}, p{platform, {}, "platform"};
+          std::string thrown;
+          std::optional<Mechanism> loud;
+          try {
+            loud.emplace(parts, b, p);
+          } catch (const InvalidMechanism& e) {
+            thrown = e.what();
+          }
+          std::string why;
+          const std::optional<Mechanism> quiet = Mechanism::TryOf(parts, b, p, {}, &why);
+          ASSERT_EQ(loud.has_value(), quiet.has_value()) << leg->chain << " k=" << k;
+          EXPECT_EQ(quiet.has_value(), Mechanism::TryOf(parts, b, p).has_value());
+          if (!quiet) {
+            EXPECT_EQ(why, thrown) << leg->chain;
+            ++contradictions;
+            continue;
+          }
+          ASSERT_EQ(Signature(quiet->closure()), Signature(loud->closure())) << leg->chain;
+          std::string no_geometry_why;
+          const std::optional<Realisation> realised =
+              TryRealiseGeometry(*quiet, 0x5eed, &no_geometry_why);
+          try {
+            const Realisation loud_realised = RealiseGeometry(*loud, 0x5eed);
+            ASSERT_TRUE(realised.has_value()) << leg->chain;
+            ASSERT_EQ(realised->axes.size(), loud_realised.axes.size());
+            for (std::size_t j = 0; j < realised->axes.size(); ++j) {
+              EXPECT_EQ(realised->axes[j].direction, loud_realised.axes[j].direction);
+              EXPECT_EQ(realised->axes[j].point, loud_realised.axes[j].point);
+            }
+            ++compared;
+          } catch (const InvalidMechanism& e) {
+            EXPECT_FALSE(realised.has_value()) << leg->chain;
+            EXPECT_EQ(no_geometry_why, e.what());
+            ++no_geometry;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(contradictions, 100);
+  EXPECT_GT(no_geometry, 0);
 }
 
 TEST_F(MechanismConstruction, PresetsStatedAtOnceEqualTheirMatrixStatedCellByCell) {
