@@ -71,8 +71,9 @@ static_assert(kLegCount.Mask() >= kMaxLegs && kJoints.Mask() >= kMaxLegs * kMaxL
 }  // namespace code_bits
 
 /// The fields of mechanisms.motion, the finite-mobility figures (schema
-/// version 2): a regular row without internal DOF stores 0 or 4 (pure), which
-/// SQLite keeps in at most one byte.
+/// version 2) and the degeneracy (version 5): a rigid regular row stores 0
+/// (no byte); a checked mobile row stays below bit 23, SQLite's 3-byte
+/// integers, unless a rare flag (undecided, operation mode) is set.
 namespace motion_bits {
 inline constexpr BitField kClass{0, 2};             // mobility_classes.id
 inline constexpr BitField kPure{2, 1};
@@ -81,12 +82,13 @@ inline constexpr BitField kInstantaneousT{8, 2};    // minus t, mod 4
 inline constexpr BitField kInstantaneousR{10, 2};   // minus r, mod 4
 inline constexpr BitField kInternalDof{12, 5};
 inline constexpr BitField kCompared{17, 1};         // numeric check rows only
-inline constexpr BitField kUndecided{18, 1};        // the finite analysis did not decide
-inline constexpr BitField kLeavesMode{19, 1};       // an operation mode the mechanism can leave
-inline constexpr BitField kBreaksRelations{20, 1};  // no motion keeps the declared relations
-inline constexpr BitField kDegeneracyChecked{21, 1};  // degenerate geometry looked for (v5)
-/// The kinds found, bit k = engine::DegeneracyKind k (v5).
-inline constexpr BitField kDegeneracy{22, 4};
+inline constexpr BitField kDegeneracyChecked{18, 1};  // degenerate geometry looked for (v5)
+/// The kinds found, bit k = engine::DegeneracyKind k (v5). Below bit 23: a
+/// checked mobile row's value keeps to SQLite's 3-byte integers.
+inline constexpr BitField kDegeneracy{19, 4};
+inline constexpr BitField kUndecided{23, 1};        // the finite analysis did not decide
+inline constexpr BitField kLeavesMode{24, 1};       // an operation mode the mechanism can leave
+inline constexpr BitField kBreaksRelations{25, 1};  // no motion keeps the declared relations
 
 static_assert(kClass.shift == 0 && kPure.shift == kClass.End() &&
               kInstantaneousDof.shift == kPure.End() &&
@@ -94,10 +96,10 @@ static_assert(kClass.shift == 0 && kPure.shift == kClass.End() &&
               kInstantaneousR.shift == kInstantaneousT.End() &&
               kInternalDof.shift == kInstantaneousR.End() &&
               kCompared.shift == kInternalDof.End() &&
-              kUndecided.shift == kCompared.End() && kLeavesMode.shift == kUndecided.End() &&
-              kBreaksRelations.shift == kLeavesMode.End() &&
-              kDegeneracyChecked.shift == kBreaksRelations.End() &&
-              kDegeneracy.shift == kDegeneracyChecked.End());
+              kDegeneracyChecked.shift == kCompared.End() &&
+              kDegeneracy.shift == kDegeneracyChecked.End() && kDegeneracy.End() == 23 &&
+              kUndecided.shift == kDegeneracy.End() && kLeavesMode.shift == kUndecided.End() &&
+              kBreaksRelations.shift == kLeavesMode.End());
 static_assert(kInstantaneousDof.Mask() == kMaxDof && kInternalDof.Mask() == kMaxDof);
 }  // namespace motion_bits
 

@@ -1,4 +1,4 @@
-// Printing of a placed realisation; the placement is engine/mechanism_geometry.
+// Printing of a placed realisation; the placement is draw/mechanism_geometry.
 #include "cli/geometry_json.h"
 
 namespace pocsynth::cli {

@@ -57,7 +57,8 @@ ResolvedMechanism FromCatalogue(const MechanismInput& input, const std::string& 
   return out;
 }
 
-engine::MechanismSpec FromLegs(const MechanismInput& input, const std::string& command) {
+engine::MechanismSpec FromLegs(const MechanismInput& input, const std::string& command,
+                               SpecName name) {
   if (IsPastedNotation(input)) {
     if (input.leg_count || input.base != "general" || input.platform != "general") {
       throw InvalidMechanism(fmt::format(
@@ -65,7 +66,8 @@ engine::MechanismSpec FromLegs(const MechanismInput& input, const std::string& c
           "without --legs, --base or --platform",
           command));
     }
-    return SpecOfNotation(input.legs.front(), input.name);
+    return SpecOfNotation(input.legs.front(),
+                          name == SpecName::kNotation ? input.legs.front() : input.name);
   }
   std::vector<std::string> chains = input.legs;
   if (input.leg_count) {
@@ -116,7 +118,7 @@ ResolvedMechanism ResolveMechanism(const MechanismInput& input, const std::strin
     out.spec = SpecOfNotation(input.notation,
                               name == SpecName::kNotation ? input.notation : input.name);
   } else {
-    out.spec = FromLegs(input, command);
+    out.spec = FromLegs(input, command, name);
   }
   return out;
 }

@@ -67,9 +67,9 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
   // satisfies, are expected outcomes (a quarter of the 5-joint candidates):
   // values on this path, never formatted messages or exceptions.
   out.outcome = Outcome::kInvalid;
-  const std::optional<engine::Mechanism> mechanism = MechanismOf(item, table);
-  if (!mechanism) return out;
   try {
+    const std::optional<engine::Mechanism> mechanism = MechanismOf(item, table);
+    if (!mechanism) return out;
     std::optional<engine::MechanismAnalysis> analysis =
         engine::TryAnalyseMechanism(*mechanism, options);
     if (!analysis) return out;
@@ -78,7 +78,8 @@ AnalysedItem AnalyseItem(const WorkItem& item, const LegTable& table,
     out.outcome = Outcome::kAnalysed;
   } catch (const InvalidMechanism&) {
     // Only where a later realisation (the numeric check's own seeds) finds
-    // no geometry after the POC route's did.
+    // no geometry after the POC route's did, or a leg count or size the
+    // table never holds.
     out.outcome = Outcome::kInvalid;
   }
   return out;

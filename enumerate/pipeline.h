@@ -59,7 +59,7 @@ struct PipelineSummary {
   std::uint64_t mobile = 0;
   /// Stored rows whose actuation was decided with a valid scheme, of them
   /// those whose best scheme has its motors on the base, and the rows whose
-  /// actuation could not be decided (engine/actuation.h).
+  /// actuation could not be decided (engine/analysis/actuation.h).
   std::uint64_t actuated = 0;
   std::uint64_t base_actuated = 0;
   std::uint64_t actuation_undecided = 0;

@@ -15,7 +15,7 @@ namespace pocsynth::mjcf {
 struct MjcfOptions {
   std::string model_name = "pocsynth";
   /// A <motor> on each joint given here: `export` passes the best valid
-  /// actuation scheme (engine/actuation.h); empty writes no actuator and a
+  /// actuation scheme (engine/analysis/actuation.h); empty writes no actuator and a
   /// comment that says so.
   std::vector<engine::JointRef> actuated;
 };

@@ -4,7 +4,8 @@
 -- first-order figures. Version 3: the column actuation holds the valid
 -- actuation schemes. Version 4: the operation mode of the declared relations
 -- (motion bits 19-20). Version 5: the degenerate geometry of every mobile row
--- (motion bits 21-25), so that the default listing (the view column listed)
+-- (motion bits 18-22; the rarer flags move to 23-25), so that the default
+-- listing (the view column listed)
 -- is decided when the row is written. An older catalogue is refused, never
 -- misread.
 --
@@ -57,7 +58,7 @@ CREATE TABLE IF NOT EXISTS mobility_classes (
 INSERT OR IGNORE INTO mobility_classes (id, name) VALUES
   (0, 'regular'), (1, 'shaky'), (2, 'singular');
 
--- Degenerate geometry a designer would not build (engine/degenerate_geometry.h):
+-- Degenerate geometry a designer would not build (engine/analysis/degenerate_geometry.h):
 -- joints of different legs on one line, S/U centres of different legs at one
 -- point, a leg of prismatic joints only, joints that never move.
 CREATE TABLE IF NOT EXISTS degeneracy_kinds (
@@ -151,19 +152,24 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --   bits 12-16  internal dof    leg motions with the platform held still
 --   bit  17     compared        the two routes decided comparable finite
 --                               results (numeric check rows; else 0)
---   bit  18     undecided       the finite analysis could not decide: dof,
---                               t, r are the first-order figures (v3)
---   bit  19     leaves mode     the figures are the operation mode that keeps
---                               the declared relations, which the mechanism
---                               can leave at this configuration (v4)
---   bit  20     breaks relations  no motion keeps the declared relations: the
---                               figures are the mechanism's motion (v4)
---   bit  21     degeneracy checked  degenerate geometry was looked for: every
+--   bit  18     degeneracy checked  degenerate geometry was looked for: every
 --                               row with finite dof > 0 (v5)
---   bits 22-25  degeneracy      the kinds found, bit 22 + k = degeneracy_kinds
---                               id k (0 when none, or not checked) (v5)
+--   bits 19-22  degeneracy      the kinds found, bit 19 + k = degeneracy_kinds
+--                               id k (0 when none, or not checked) (v5); below
+--                               bit 23, so that a checked mobile row's value
+--                               keeps to 3 bytes
+--   bit  23     undecided       the finite analysis could not decide: dof,
+--                               t, r are the first-order figures (v3; bit 18
+--                               before v5)
+--   bit  24     leaves mode     the figures are the operation mode that keeps
+--                               the declared relations, which the mechanism
+--                               can leave at this configuration (v4; bit 19
+--                               before v5)
+--   bit  25     breaks relations  no motion keeps the declared relations: the
+--                               figures are the mechanism's motion (v4; bit 20
+--                               before v5)
 --
--- actuation, the valid actuation schemes (engine/actuation.h): NULL when not
+-- actuation, the valid actuation schemes (engine/analysis/actuation.h): NULL when not
 -- checked (checked with the numeric check, so never with --verify none);
 -- for k legs:
 --   bit   0     undecided       1: not decided (a shaky or singular
@@ -255,20 +261,20 @@ SELECT id, leg_ref,
   (motion >> 12) & 31 AS internal_dof,
   (motion >> 2) & 1 AS pure,
   CASE WHEN (code >> 26) & 1 THEN (motion >> 17) & 1 END AS compared,
-  1 - ((motion >> 18) & 1) AS finite_decided,
-  (motion >> 19) & 1 AS leaves_mode,
-  1 - ((motion >> 20) & 1) AS keeps_relations,
-  (motion >> 21) & 1 AS degeneracy_checked,
+  1 - ((motion >> 23) & 1) AS finite_decided,
+  (motion >> 24) & 1 AS leaves_mode,
+  1 - ((motion >> 25) & 1) AS keeps_relations,
+  (motion >> 18) & 1 AS degeneracy_checked,
   -- The kinds of degenerate geometry found as a mask (bit k = degeneracy_kinds
   -- id k); NULL when not looked for (rigid rows).
-  CASE WHEN (motion >> 21) & 1 THEN (motion >> 22) & 15 END AS degeneracy,
+  CASE WHEN (motion >> 18) & 1 THEN (motion >> 19) & 15 END AS degeneracy,
   -- The default listing of `pocsynth query`: mobile (finite dof > 0),
   -- decided, regular, free of degenerate geometry; hidden_reason is the
   -- first of these that fails (engine::MechanismSummary::Listing).
   CASE WHEN (code >> 13) & 31 = 0 THEN 'rigid'
-       WHEN (motion >> 18) & 1 THEN 'undecided'
+       WHEN (motion >> 23) & 1 THEN 'undecided'
        WHEN motion & 3 <> 0 THEN 'not-regular'
-       WHEN (motion >> 22) & 15 <> 0 THEN 'degenerate'
+       WHEN (motion >> 19) & 15 <> 0 THEN 'degenerate'
   END AS hidden_reason,
   CASE WHEN actuation IS NULL THEN 'not checked'
        WHEN actuation & 1 THEN 'undecided' ELSE 'decided' END AS actuation_status,

@@ -54,7 +54,7 @@ struct NumericSummary {
 /// Largest scheme count stored; larger counts are stored as this.
 inline constexpr int kMaxStoredSchemes = 65535;
 
-/// The valid actuation schemes (engine/actuation.h), as stored.
+/// The valid actuation schemes (engine/analysis/actuation.h), as stored.
 struct ActuationSummary {
   /// False when the actuation could not be decided (a shaky or singular
   /// reference configuration, an undecided POC result); nothing else is set.

@@ -1,4 +1,4 @@
-// A leg closed once (engine/closed_leg.h).
+// A leg closed once (engine/model/closed_leg.h).
 #include "engine/model/closed_leg.h"
 
 #include <utility>

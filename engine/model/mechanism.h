@@ -29,7 +29,10 @@ class Mechanism {
             std::string name = {});
   /// The same without an exception for arrangements that contradict the
   /// legs (an expected outcome of an enumeration, not an error): nullopt,
-  /// with the constructor's message in `why` if given (formatted only then).
+  /// with the constructor's message in `why` if given (for the presets,
+  /// formatted only then; a malformed matrix's message always is). Throws
+  /// InvalidMechanism only for what Layout refuses (no legs, too many legs or
+  /// joints).
   static std::optional<Mechanism> TryOf(const std::vector<const ClosedLeg*>& legs,
                                         Arrangement base, Arrangement platform,
                                         std::string name = {}, std::string* why = nullptr);

@@ -1,4 +1,4 @@
-// The first order at one configuration (engine/first_order.h).
+// The first order at one configuration (engine/numeric/first_order.h).
 #include "engine/numeric/first_order.h"
 
 #include <Eigen/QR>

@@ -1,7 +1,7 @@
 // The first order of a mechanism's motion at one configuration: the closure
 // kernel, its left complement and the platform twists over it, with the rank
 // rules of the reference configuration and of sampled ones; and the platform
-// twist tests of a pure motion. The pieces of engine/finite_mobility.cc that
+// twist tests of a pure motion. The pieces of engine/numeric/finite_mobility.cc that
 // its local dimension test and its classification share.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The rank decision (engine/rank.h).
+// The rank decision (engine/numeric/rank.h).
 #include "engine/numeric/rank.h"
 
 #include <algorithm>

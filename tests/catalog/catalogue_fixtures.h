@@ -151,6 +151,11 @@ class SyntheticRows {
       actuation.schemes = Uniform(1, 150);
       for (int l = 0; l < k; ++l) actuation.best |= std::uint64_t{1} << (6 * l + Uniform(0, 2));
       row.actuation = actuation;
+      // Degenerate geometry is looked for on every mobile row; about half of
+      // the 3-leg, 5-joint catalogue's mobile rows have some (463 233 of
+      // 895 440), most often idle joints.
+      row.degeneracy = DegeneracyRow{static_cast<std::uint8_t>(
+          Uniform(0, 1) == 0 ? 0 : (Uniform(0, 3) == 0 ? Uniform(1, 15) : 8))};
     }
     return row;
   }

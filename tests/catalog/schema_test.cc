@@ -29,10 +29,14 @@ using testing::Mechanism;
 /// record-header byte of schema version 2's motion column (its value takes no
 /// byte on a regular row) and schema version 3's actuation column: one
 /// header byte, and 3 value bytes (4 for 5-6 legs) on a mobile checked row
-/// (NULL elsewhere). The synthetic rows below (every row checked, 6 in 7
-/// mobile, k up to 6, with mobility figures) take 34.5 bytes in v3; enumerated
-/// 3-leg catalogues take less (README, performance table).
-constexpr double kMaxBytesPerMechanismRow = 36.0;
+/// (NULL elsewhere), plus schema version 5's degeneracy on every mobile row
+/// (motion bits 18-22: the value of a row without the compared bit grows to
+/// 3 bytes). The synthetic rows below (every row checked, 6 in 7 mobile, k up
+/// to 6, with mobility figures, half the mobile ones degenerate as in the
+/// 5-joint catalogue) take 34.5 bytes in v3 and 36.6 in v5; enumerated 3-leg
+/// catalogues take less (README, performance table; the 4-joint catalogue's
+/// file grew 1.2 % from v4 to v5).
+constexpr double kMaxBytesPerMechanismRow = 37.0;
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);
