@@ -368,11 +368,9 @@ void CatalogueReader::Scan(const Filter& filter,
 
 void CatalogueReader::ForEach(const Filter& filter,
                               const std::function<void(const CatalogueEntry&)>& visit) {
-  std::int64_t shown = 0;
+  // Scan's SQL applies the limit.
   Scan(filter, [&](const CatalogueEntry& entry) {
-    if (filter.limit && shown >= *filter.limit) return false;
     visit(entry);
-    ++shown;
     return true;
   });
 }
