@@ -1,7 +1,8 @@
-# catalog: the SQLite catalogue (row types, writer, reader). The only module
-# that includes <sqlite3.h>. Uses engine for a stored row's legs and
-# mechanism and the checks a query runs on them (degenerate geometry); knows
-# nothing of enumerate or its pipeline.
+# catalog: the SQLite catalogue (row types, writer, reader, row codec). The
+# only module that includes <sqlite3.h>. Uses engine for the summary a row
+# stores and for reading a stored row's legs back into a mechanism;
+# pocsynth_catalog knows nothing of enumerate (the enumeration sink at the
+# end of this file is its own target).
 
 # schema/catalogue.sql is embedded as a string constant, so the program and
 # the documentation read one file; editing it re-runs the configure step.
@@ -35,3 +36,11 @@ target_compile_features(pocsynth_catalog PUBLIC cxx_std_20)
 target_link_libraries(pocsynth_catalog
   PUBLIC pocsynth_engine
   PRIVATE SQLite::SQLite3 pocsynth_warnings)
+
+# The enumeration's writer stage (enumeration_sink): enumerate's pipeline
+# writing a catalogue. A target of its own so that pocsynth_catalog stays
+# free of enumerate and enumerate free of SQLite; only the program links it.
+add_library(pocsynth_catalog_sink enumeration_sink.cc)
+target_link_libraries(pocsynth_catalog_sink
+  PUBLIC pocsynth_catalog pocsynth_enumerate
+  PRIVATE nlohmann_json::nlohmann_json pocsynth_warnings)

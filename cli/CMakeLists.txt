@@ -1,5 +1,6 @@
-# cli: the pocsynth program; thin, argument parsing and printing only. Uses
-# engine, enumerate, catalog, draw and mjcf; nothing below it uses cli.
+# cli: the pocsynth program: argument parsing, input resolution and printing.
+# Uses engine, enumerate, catalog (and its enumeration sink), draw and mjcf;
+# nothing below it uses cli.
 add_library(pocsynth_cli_report analysis_report.cc actuation_report.cc degenerate_report.cc)
 target_link_libraries(pocsynth_cli_report
   PUBLIC pocsynth_engine nlohmann_json::nlohmann_json
@@ -17,11 +18,10 @@ add_library(pocsynth_cli_commands
   query_command.cc
   merge_command.cc
   bench_command.cc
-  catalogue_sink.cc
   program_version.cc)
 target_compile_definitions(pocsynth_cli_commands PRIVATE POCSYNTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pocsynth_cli_commands
-  PUBLIC pocsynth_cli_report pocsynth_enumerate pocsynth_catalog pocsynth_draw pocsynth_mjcf
+  PUBLIC pocsynth_cli_report pocsynth_enumerate pocsynth_catalog pocsynth_catalog_sink pocsynth_draw pocsynth_mjcf
          nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE TBB::tbb pocsynth_warnings)
 

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "catalog/catalogue_writer.h"
-#include "cli/catalogue_sink.h"
+#include "catalog/enumeration_sink.h"
 #include "cli/program_version.h"
 #include "enumerate/job_legs.h"
 #include "enumerate/mechanism_source.h"
@@ -85,9 +85,9 @@ Measured Measure(int threads) {
       writer_options.program_version = ProgramVersion();
       writer = std::make_unique<catalog::CatalogueWriter>((dir / (name + ".db")).string(),
                                                           writer_options);
-      ids = AddJobLegs(*writer, legs);
+      ids = catalog::AddJobLegs(*writer, legs);
       writer->CommitBatch(0);
-      sink = std::make_unique<CatalogueSink>(*writer, ids, 0);
+      sink = std::make_unique<catalog::CatalogueSink>(*writer, ids, 0);
     }
     enumerate::PipelineOptions pipeline;
     pipeline.threads = threads;
@@ -99,7 +99,7 @@ Measured Measure(int threads) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto summary = enumerate::RunPipeline(source, legs.table, *sink, pipeline);
     if (writer) {
-      static_cast<CatalogueSink&>(*sink).Flush();
+      static_cast<catalog::CatalogueSink&>(*sink).Flush();
       writer->FinishRun();
     }
     return std::pair(Since(t0), summary);
@@ -110,7 +110,7 @@ Measured Measure(int threads) {
     catalog::WriterOptions writer_options;
     writer_options.program_version = ProgramVersion();
     catalog::CatalogueWriter writer((dir / "legs.db").string(), writer_options);
-    AddJobLegs(writer, legs);
+    catalog::AddJobLegs(writer, legs);
     writer.CommitBatch(0);
     writer.FinishRun();
   }

@@ -19,9 +19,9 @@
 
 #include "catalog/catalogue_reader.h"
 #include "catalog/catalogue_writer.h"
+#include "catalog/enumeration_sink.h"
 #include "catalog/motion_label.h"
 #include "catalog/sqlite_error.h"
-#include "cli/catalogue_sink.h"
 #include "cli/program_version.h"
 #include "engine/error.h"
 #include "engine/model/leg_closure.h"
@@ -223,7 +223,7 @@ int Enumerate(const EnumerateOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const enumerate::JobLegs legs =
       enumerate::BuildJobLegs(options.max_joints, options.with_legs, job.threads);
-  const std::vector<std::int64_t> leg_ids = AddJobLegs(writer, legs);
+  const std::vector<std::int64_t> leg_ids = catalog::AddJobLegs(writer, legs);
   writer.CommitBatch(writer.resume_point());
   const std::unique_ptr<enumerate::MechanismSource> source = SourceOf(job, legs);
   enumerate::ShardRange range{0, source->size()};
@@ -256,7 +256,7 @@ int Enumerate(const EnumerateOptions& options) {
   g_interrupted.store(false);
   auto previous_int = std::signal(SIGINT, OnInterrupt);
   auto previous_term = std::signal(SIGTERM, OnInterrupt);
-  CatalogueSink sink(writer, leg_ids, pipeline.begin);
+  catalog::CatalogueSink sink(writer, leg_ids, pipeline.begin);
   const enumerate::PipelineSummary summary =
       enumerate::RunPipeline(*source, legs.table, sink, pipeline);
   sink.Flush();

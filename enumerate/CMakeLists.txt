@@ -1,6 +1,6 @@
 # enumerate: leg generator, mechanism sources, per-item analysis and the
 # oneTBB pipeline. Uses engine; knows nothing of SQLite (results leave
-# through the BatchSink seam, which cli's catalogue sink implements).
+# through the BatchSink seam, which catalog/enumeration_sink implements).
 add_library(pocsynth_enumerate
   job_legs.cc
   leg_check.cc

@@ -29,7 +29,7 @@ foreach(source ${POCSYNTH_TEST_SOURCES})
   add_executable(${target} ${source})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE
-    pocsynth_cli_report pocsynth_engine pocsynth_enumerate pocsynth_catalog
+    pocsynth_cli_report pocsynth_engine pocsynth_enumerate pocsynth_catalog pocsynth_catalog_sink
     pocsynth_draw pocsynth_mjcf nlohmann_json::nlohmann_json
     GTest::gtest GTest::gtest_main pocsynth_warnings)
   target_compile_definitions(${target} PRIVATE

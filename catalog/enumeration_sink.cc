@@ -1,25 +1,24 @@
 // Catalogue rows from analysed items, and the committing writer stage.
-#include "cli/catalogue_sink.h"
+#include "catalog/enumeration_sink.h"
 
 #include <nlohmann/json.hpp>
 
 #include "catalog/row_codec.h"
 #include "engine/analysis/actuation.h"
 
-namespace pocsynth::cli {
+namespace pocsynth::catalog {
 
 // The catalogue's base-mounted test (SQL) and the engine's read the same
 // first joints of the packed scheme.
-static_assert(engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask) &&
-              !engine::IsBaseMounted(catalog::actuation_bits::kFirstJointsMask << 1));
+static_assert(engine::IsBaseMounted(actuation_bits::kFirstJointsMask) &&
+              !engine::IsBaseMounted(actuation_bits::kFirstJointsMask << 1));
 
-std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer,
-                                     const enumerate::JobLegs& legs) {
+std::vector<std::int64_t> AddJobLegs(CatalogueWriter& writer, const enumerate::JobLegs& legs) {
   std::vector<std::int64_t> ids;
   ids.reserve(legs.generated.size());
   for (std::size_t i = 0; i < legs.generated.size(); ++i) {
     const auto& leg = legs.generated[i];
-    catalog::LegRow row;
+    LegRow row;
     row.joints = leg.joint_count;
     row.matrix = nlohmann::json(leg.matrix).dump();
     row.chain = leg.chain;
@@ -31,9 +30,8 @@ std::vector<std::int64_t> AddJobLegs(catalog::CatalogueWriter& writer,
   return ids;
 }
 
-catalog::MechanismRow RowOf(const enumerate::AnalysedItem& item,
-                            const std::vector<std::int64_t>& leg_ids) {
-  catalog::MechanismRow row;
+MechanismRow RowOf(const enumerate::AnalysedItem& item, const std::vector<std::int64_t>& leg_ids) {
+  MechanismRow row;
   for (int l = 0; l < item.item.leg_count; ++l) row.legs.push_back(leg_ids[item.item.legs[l]]);
   row.base = item.item.base;
   row.platform = item.item.platform;
@@ -58,4 +56,4 @@ void CatalogueSink::Commit(std::uint64_t end) {
   last_commit_ = std::chrono::steady_clock::now();
 }
 
-}  // namespace pocsynth::cli
+}  // namespace pocsynth::catalog
