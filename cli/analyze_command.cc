@@ -31,26 +31,8 @@
 
 namespace pocsynth::cli {
 
-namespace {
-
-MechanismInput InputOf(const AnalyzeOptions& options) {
-  MechanismInput input;
-  input.file = options.file;
-  input.legs = options.legs;
-  if (options.leg_count_given) input.leg_count = options.leg_count;
-  input.base = options.base;
-  input.platform = options.platform;
-  input.name = options.name;
-  input.notation = options.mechanism;
-  input.db = options.db;
-  input.id = options.id;
-  return input;
-}
-
-}  // namespace
-
 int RunAnalyze(const AnalyzeOptions& options) {
-  ResolvedMechanism resolved = ResolveMechanism(InputOf(options), "analyze");
+  ResolvedMechanism resolved = ResolveMechanism(options.input, "analyze");
   const std::optional<catalog::CatalogueEntry>& row = resolved.row;
   const engine::Mechanism mechanism(std::move(resolved.spec));
   // Bad driven joints are refused before any analysis runs.
@@ -82,7 +64,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
     out["actuation"] = ActuationJson(mechanism, schemes, given);
     out["geometry"] = GeometryJson(mechanism, draw::DisplayRealisation(mechanism));
     if (row) {
-      out["catalogue"] = {{"db", options.db},
+      out["catalogue"] = {{"db", options.input.db},
                           {"id", row->mechanism.id},
                           {"notation", row->display_notation},
                           {"reproduced", !differs.has_value()}};
@@ -94,7 +76,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
   text += ActuationText(mechanism, schemes, given);
   text += DegenerateText(degenerate);
   if (row) {
-    text += fmt::format("Catalogue {} row {}: {}; stored result {}\n", options.db,
+    text += fmt::format("Catalogue {} row {}: {}; stored result {}\n", options.input.db,
                         row->mechanism.id, row->display_notation,
                         differs ? fmt::format("NOT reproduced ({} differs)",
                                               engine::SummaryPartName(*differs))

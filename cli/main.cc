@@ -40,7 +40,6 @@ void Example(CLI::App* app, const std::string& example) { Examples(app, {example
 struct Commands {
   cli::AnalyzeOptions analyze;
   CLI::App* analyze_cmd = nullptr;
-  CLI::Option* legs_option = nullptr;
   cli::EnumerateOptions enumerate;
   CLI::App* enumerate_cmd = nullptr;
   CLI::Option* enumerate_legs = nullptr;
@@ -63,21 +62,10 @@ struct Commands {
 void AddAnalyze(CLI::App& app, Commands& c) {
   c.analyze_cmd = app.add_subcommand("analyze", "DOF and POC of one mechanism");
   c.analyze_cmd->option_defaults()->always_capture_default();
-  c.analyze_cmd->add_option("file", c.analyze.file, "mechanism JSON file");
-  // One value per occurrence, taken whole: CLI11 would otherwise read matrix
-  // JSON ("[[8,2],[2,9]]") as a bracketed list and split it at the commas.
-  c.analyze_cmd->add_option("--leg", c.analyze.legs, "a leg: chain notation or matrix JSON (repeatable)")
-      ->allow_extra_args(false);
-  c.legs_option =
-      c.analyze_cmd->add_option("--legs", c.analyze.leg_count, "number of copies of the one --leg");
-  c.analyze_cmd->add_option("--base", c.analyze.base, "base arrangement: preset or matrix JSON");
-  c.analyze_cmd->add_option("--platform", c.analyze.platform, "platform arrangement: preset or matrix JSON");
-  c.analyze_cmd->add_option("--mechanism", c.analyze.mechanism,
-                          "a mechanism in the notation `query` prints, e.g. "
-                          "\"3-R||R||R||P, base coplanar\"");
-  c.analyze_cmd->add_option("--db", c.analyze.db, "catalogue file, with --id");
-  c.analyze_cmd->add_option("--id", c.analyze.id, "the catalogue row to analyse again");
-  c.analyze_cmd->add_option("--name", c.analyze.name, "name echoed in the output");
+  cli::AddMechanismInputOptions(*c.analyze_cmd, c.analyze.input);
+  // The same options as draw's and export's; two say what analyze does with them.
+  c.analyze_cmd->get_option("--id")->description("the catalogue row to analyse again, with --db");
+  c.analyze_cmd->get_option("--name")->description("name echoed in the output");
   c.analyze_cmd->add_flag("--json", c.analyze.json, "print one JSON object");
   c.analyze_cmd->add_flag("--verify", c.analyze.verify,
                         "add the numeric screw-theory check (always run for a verified "
@@ -222,7 +210,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    c.analyze.leg_count_given = c.legs_option->count() > 0;
     c.enumerate.limits_given = c.enumerate_legs->count() > 0 && c.enumerate_joints->count() > 0;
     if (c.analyze_cmd->parsed()) return cli::RunAnalyze(c.analyze);
     if (c.enumerate_cmd->parsed()) return cli::RunEnumerate(c.enumerate);

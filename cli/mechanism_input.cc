@@ -87,6 +87,8 @@ engine::MechanismSpec FromLegs(const MechanismInput& input, const std::string& c
 
 void AddMechanismInputOptions(CLI::App& command, MechanismInput& input) {
   command.add_option("file", input.file, "mechanism JSON file");
+  // One value per occurrence, taken whole: CLI11 would otherwise read matrix
+  // JSON ("[[8,2],[2,9]]") as a bracketed list and split it at the commas.
   command.add_option("--leg", input.legs, "a leg: chain notation or matrix JSON (repeatable)")
       ->allow_extra_args(false);
   command.add_option("--legs", input.leg_count, "number of copies of the one --leg");
