@@ -113,6 +113,15 @@ std::int64_t PackMotionCode(const MechanismRow& row) {
   code |= bits::kUndecided.Put(!m.decided);
   code |= bits::kLeavesMode.Put(m.leaves_mode);
   code |= bits::kBreaksRelations.Put(!m.keeps_relations);
+  if (m.without_relations) {
+    CheckRange(m.without_relations->dof, 0, kMaxDof, "dof without relations");
+    CheckRange(m.without_relations->t, 0, 3, "t without relations");
+    CheckRange(m.without_relations->r, 0, 3, "r without relations");
+    code |= bits::kWithoutRelations.Put(1);
+    code |= bits::kWithoutRelationsDof.Put(m.without_relations->dof);
+    code |= bits::kWithoutRelationsT.Put(m.without_relations->t);
+    code |= bits::kWithoutRelationsR.Put(m.without_relations->r);
+  }
   if (row.degeneracy) {
     if (row.degeneracy->kinds > bits::kDegeneracy.Mask()) {
       throw Error(fmt::format("mechanism row: degeneracy kinds {:#x} outside the catalogue's {} bits",
@@ -139,6 +148,13 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   m.decided = bits::kUndecided.Get(motion) == 0;
   m.leaves_mode = bits::kLeavesMode.Get(motion) != 0;
   m.keeps_relations = bits::kBreaksRelations.Get(motion) == 0;
+  m.without_relations.reset();
+  if (bits::kWithoutRelations.Get(motion) != 0) {
+    m.without_relations = engine::MobilitySummary::Figures{
+        static_cast<int>(bits::kWithoutRelationsDof.Get(motion)),
+        static_cast<int>(bits::kWithoutRelationsT.Get(motion)),
+        static_cast<int>(bits::kWithoutRelationsR.Get(motion))};
+  }
   if (row.numeric) row.numeric->compared = bits::kCompared.Get(motion) != 0;
   row.degeneracy.reset();
   if (bits::kDegeneracyChecked.Get(motion) != 0) {

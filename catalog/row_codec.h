@@ -89,6 +89,13 @@ inline constexpr BitField kDegeneracy{19, 4};
 inline constexpr BitField kUndecided{23, 1};        // the finite analysis did not decide
 inline constexpr BitField kLeavesMode{24, 1};       // an operation mode the mechanism can leave
 inline constexpr BitField kBreaksRelations{25, 1};  // no motion keeps the declared relations
+/// The closure's own motion where it differs from the declared topology's
+/// (v6): a flag, then its finite dof, t and r. 0 (no bytes) on every other
+/// row.
+inline constexpr BitField kWithoutRelations{26, 1};
+inline constexpr BitField kWithoutRelationsDof{27, 5};
+inline constexpr BitField kWithoutRelationsT{32, 2};
+inline constexpr BitField kWithoutRelationsR{34, 2};
 
 static_assert(kClass.shift == 0 && kPure.shift == kClass.End() &&
               kInstantaneousDof.shift == kPure.End() &&
@@ -99,7 +106,11 @@ static_assert(kClass.shift == 0 && kPure.shift == kClass.End() &&
               kDegeneracyChecked.shift == kCompared.End() &&
               kDegeneracy.shift == kDegeneracyChecked.End() && kDegeneracy.End() == 23 &&
               kUndecided.shift == kDegeneracy.End() && kLeavesMode.shift == kUndecided.End() &&
-              kBreaksRelations.shift == kLeavesMode.End());
+              kBreaksRelations.shift == kLeavesMode.End() &&
+              kWithoutRelations.shift == kBreaksRelations.End() &&
+              kWithoutRelationsDof.shift == kWithoutRelations.End() &&
+              kWithoutRelationsT.shift == kWithoutRelationsDof.End() &&
+              kWithoutRelationsR.shift == kWithoutRelationsT.End());
 static_assert(kInstantaneousDof.Mask() == kMaxDof && kInternalDof.Mask() == kMaxDof);
 }  // namespace motion_bits
 

@@ -86,12 +86,16 @@ void CheckSchema(Database& db) {
     // Version 1 stored first-order (instantaneous) mobility as the result,
     // version 2 no actuation, version 3 the mechanism's motion where only an
     // operation mode keeps the declared relations, version 4 no listing
-    // decision (the degenerate geometry was computed at query time); none
-    // can be migrated without analysing the rows again.
+    // decision (the degenerate geometry was computed at query time), version
+    // 5 the closure's motion where it breaks a declared relation at a
+    // regular configuration; none can be migrated without analysing the rows
+    // again.
     const char* what = *version == 1   ? "first-order mobility"
                        : *version == 2 ? "no actuation schemes"
                        : *version == 3 ? "no operation modes of the declared relations"
-                                       : "no stored degenerate geometry, which the listing needs";
+                       : *version == 4 ? "no stored degenerate geometry, which the listing needs"
+                                       : "motions that break the declared relations stored as "
+                                         "the answer";
     throw Error(fmt::format(
         "{} has catalogue schema version {} ({}); this program reads version "
         "{}: rebuild it with `pocsynth enumerate --db NEW.db` and the parameters of its run{}",

@@ -10,6 +10,15 @@
 
 namespace pocsynth::cli {
 
+std::string WithoutRelationsText(int dof, int t, int r) {
+  return fmt::format("without its declared relations it moves as {}, DOF {}, breaking them",
+                     engine::MotionLabel(t, r), dof);
+}
+
+nlohmann::json WithoutRelationsJson(int dof, int t, int r) {
+  return {{"dof", dof}, {"t", t}, {"r", r}, {"label", engine::MotionLabel(t, r)}};
+}
+
 namespace {
 
 using engine::Mechanism;
@@ -22,7 +31,7 @@ std::string DirectionsText(const std::vector<std::string>& refs) {
 std::string PlatformPocText(const PocResult& poc) {
   std::string text = poc.label;
   if (poc.t == 0 && poc.r == 0) return text + " (immobile platform)";
-  if (poc.mobility.mobility_class != engine::MobilityClass::kRegular) {
+  if (!engine::FiniteIsFirstOrder(poc.mobility)) {
     return text + " (directions of the finite motion not named)";
   }
   return fmt::format("{}: {}", text,
@@ -43,27 +52,38 @@ nlohmann::json MobilityJson(const engine::FiniteMobility& mobility) {
                         {"decided", mobility.decided},
                         {"keeps_relations", mobility.keeps_relations},
                         {"leaves_mode", mobility.leaves_mode}};
+  if (mobility.without_relations) {
+    const auto& w = *mobility.without_relations;
+    out["without_relations"] = WithoutRelationsJson(w.dof, w.t, w.r);
+  }
   if (!mobility.detail.empty()) out["detail"] = mobility.detail;
   return out;
 }
 
-// What the finite motion does to the declared relations, when it is not
-// simply keeping them: it follows an operation mode the mechanism can leave,
-// or the motion does not keep them.
+// What the loop closure alone does to the declared relations, where its
+// motion breaks one: the declared topology (the figures) cannot move, or moves
+// while the mechanism could leave that motion here; and the closure's own
+// motion where it differs.
 std::string RelationsText(const engine::FiniteMobility& m) {
-  if (m.leaves_mode) {
-    return fmt::format(
-        "Operation mode: the result is the motion that keeps the declared relations; the "
-        "mechanism can leave it here ({} on another motion)\n",
-        m.detail);
-  }
+  std::string text;
   if (m.decided && !m.keeps_relations) {
-    return fmt::format(
-        "Declared relations: the motion does not keep them ({}); the figures are the "
-        "mechanism's motion, not of its declared topology\n",
+    text = fmt::format(
+        "Declared relations: no motion keeps them ({} on the closure's motion); the declared "
+        "topology is rigid, no type\n",
+        m.detail);
+  } else if (m.leaves_mode) {
+    text = fmt::format(
+        "Declared relations: the result is the motion that keeps them; the mechanism can leave "
+        "it here ({} on another motion)\n",
         m.detail);
   }
-  return "";
+  if (m.without_relations) {
+    const auto& w = *m.without_relations;
+    std::string sentence = WithoutRelationsText(w.dof, w.t, w.r);
+    sentence[0] = 'W';
+    text += sentence + "\n";
+  }
+  return text;
 }
 
 // "DOF 0 (rigid); shaky: 3 instantaneous DOF, 1T2R, at this configuration

@@ -26,4 +26,12 @@ std::string ReportText(const engine::Mechanism& mechanism, const engine::PocResu
 std::string MotionDirectionsText(int t, int r, const engine::OutputDirections& translations,
                                  const engine::OutputDirections& rotations);
 
+/// "without its declared relations it moves as 3R, DOF 3, breaking them": the
+/// loop closure's own motion where it differs from the declared topology's,
+/// in the words analyze and query print.
+std::string WithoutRelationsText(int dof, int t, int r);
+
+/// The JSON of that motion: {"dof", "t", "r", "label"}.
+nlohmann::json WithoutRelationsJson(int dof, int t, int r);
+
 }  // namespace pocsynth::cli

@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "catalog/catalogue_reader.h"
@@ -60,6 +61,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (row) differs = engine::FirstDifference(analysis.summary, row->mechanism.summary());
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
+    out["forced_relations"] = analysis.forced_relations;
     out["degenerate"] = DegenerateJson(degenerate);
     out["actuation"] = ActuationJson(mechanism, schemes, given);
     out["geometry"] = GeometryJson(mechanism, draw::DisplayRealisation(mechanism));
@@ -73,6 +75,11 @@ int RunAnalyze(const AnalyzeOptions& options) {
     return 0;
   }
   std::string text = ReportText(mechanism, poc, verified);
+  if (!analysis.forced_relations.empty()) {
+    text += fmt::format(
+        "Forced relations (the legs and arrangements together; analysed with them): {}\n",
+        fmt::join(analysis.forced_relations, "; "));
+  }
   text += ActuationText(mechanism, schemes, given);
   text += DegenerateText(degenerate);
   if (row) {

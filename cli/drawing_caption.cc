@@ -39,6 +39,9 @@ draw::Caption CaptionOf(const engine::Mechanism& mechanism, const engine::PocRes
   std::string motion = poc.label;
   if (poc.t == 0 && poc.r == 0) {
     motion += " (immobile platform)";
+  } else if (!engine::FiniteIsFirstOrder(poc.mobility)) {
+    // The rules' directions are the first order's, not this motion's.
+    motion += " (directions not named)";
   } else {
     std::vector<std::string> parts;
     if (poc.t > 0) parts.push_back(fmt::format("t || {}", Directions(poc.translations.refs)));

@@ -108,32 +108,39 @@ void AddEnumerate(CLI::App& app, Commands& c) {
 
 }
 
+// The filters of `query`, which `report` takes too (one listing: report
+// shows exactly query's rows for the same arguments).
+void AddQueryFilterOptions(CLI::App& command, cli::QueryOptions& query) {
+  command.add_option("--db", query.db, "catalogue file");
+  command.add_option("--poc", query.poc, "platform motion, e.g. 3T, 1T2R (empty: any)");
+  command.add_option("--dof", query.dof, "degrees of freedom (default: any)");
+  command.add_option("--legs", query.legs, "number of legs (default: any)");
+  command.add_option("--max-overconstraints", query.max_overconstraints,
+                        "at most this many overconstraints (default: any)");
+  command.add_option("--max-joints", query.max_joints,
+                        "every leg has at most this many joints (default: any)");
+  command.add_option("--max-prismatic", query.max_prismatic,
+                        "every leg has at most this many prismatic joints (default: any)");
+  command.add_option("--leg-type", query.leg_type,
+                        "every leg's joint letters base to platform, e.g. RRPRR (C, U, S "
+                        "read as RP, RR, RRR; empty: any)");
+  command.add_option("--base", query.base, "base preset, e.g. coplanar (empty: any)");
+  command.add_option("--platform", query.platform, "platform preset (empty: any)");
+  command.add_flag("--all", query.all,
+                      "every stored row (default: the listed rows: their declared relations kept by a "
+                      "motion, mobile, decided, regular, free of degenerate geometry; query --csv and "
+                      "--json say listed and hidden_reason per row)");
+  command.add_flag("--pure", query.pure,
+                      "only rows whose platform motion is a displacement subgroup (pure)");
+  command.add_option("--actuated", query.actuated,
+                        "base: only rows whose best actuation scheme drives first joints only "
+                        "(motors on the base); any: only rows with a valid scheme");
+}
+
 void AddQuery(CLI::App& app, Commands& c) {
   c.query_cmd = app.add_subcommand("query", "list catalogued mechanisms, simplest first");
   c.query_cmd->option_defaults()->always_capture_default();
-  c.query_cmd->add_option("--db", c.query.db, "catalogue file");
-  c.query_cmd->add_option("--poc", c.query.poc, "platform motion, e.g. 3T, 1T2R (empty: any)");
-  c.query_cmd->add_option("--dof", c.query.dof, "degrees of freedom (default: any)");
-  c.query_cmd->add_option("--legs", c.query.legs, "number of legs (default: any)");
-  c.query_cmd->add_option("--max-overconstraints", c.query.max_overconstraints,
-                        "at most this many overconstraints (default: any)");
-  c.query_cmd->add_option("--max-joints", c.query.max_joints,
-                        "every leg has at most this many joints (default: any)");
-  c.query_cmd->add_option("--max-prismatic", c.query.max_prismatic,
-                        "every leg has at most this many prismatic joints (default: any)");
-  c.query_cmd->add_option("--leg-type", c.query.leg_type,
-                        "every leg's joint letters base to platform, e.g. RRPRR (C, U, S "
-                        "read as RP, RR, RRR; empty: any)");
-  c.query_cmd->add_option("--base", c.query.base, "base preset, e.g. coplanar (empty: any)");
-  c.query_cmd->add_option("--platform", c.query.platform, "platform preset (empty: any)");
-  c.query_cmd->add_flag("--all", c.query.all,
-                      "every stored row (default: the listed rows: mobile, decided, regular, free of "
-                      "degenerate geometry; --csv and --json say listed and hidden_reason per row)");
-  c.query_cmd->add_flag("--pure", c.query.pure,
-                      "only rows whose platform motion is a displacement subgroup (pure)");
-  c.query_cmd->add_option("--actuated", c.query.actuated,
-                        "base: only rows whose best actuation scheme drives first joints only "
-                        "(motors on the base); any: only rows with a valid scheme");
+  AddQueryFilterOptions(*c.query_cmd, c.query);
   c.query_cmd->add_option("--group-by", c.query.group_by,
                         "type: one line per type with its count and first id (empty: rows)");
   c.query_cmd->add_option("--limit", c.query.limit, "at most this many rows or types (default: all)");
@@ -172,11 +179,9 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
 
   c.report_cmd =
       app.add_subcommand("report", "an offline HTML page of a query's rows with drawings");
-  c.report_cmd->add_option("--db", c.report.db, "catalogue file");
-  c.report_cmd->add_option("--poc", c.report.poc, "platform motion, e.g. 1T2R");
-  c.report_cmd->add_option("--dof", c.report.dof, "degrees of freedom");
-  c.report_cmd->add_option("--legs", c.report.legs, "number of legs");
-  c.report_cmd->add_option("--limit", c.report.limit, "at most this many rows (default 20)");
+  c.report_cmd->option_defaults()->always_capture_default();
+  AddQueryFilterOptions(*c.report_cmd, c.report.query);
+  c.report_cmd->add_option("--limit", c.report.query.limit, "at most this many rows (default 20)");
   c.report_cmd->add_option("-o,--output", c.report.out, "the HTML file to write");
   c.report_cmd->add_flag("--animate", c.report.animate, "animated drawings");
 

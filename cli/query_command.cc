@@ -2,10 +2,12 @@
 #include "cli/query_command.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -13,6 +15,7 @@
 
 #include "catalog/catalogue_reader.h"
 #include "catalog/motion_label.h"
+#include "cli/analysis_report.h"
 #include "cli/enumerate_command.h"
 #include "engine/error.h"
 #include "engine/analysis/actuation.h"
@@ -121,6 +124,10 @@ nlohmann::json EntryJson(const catalog::CatalogueEntry& entry) {
       {"decided", mobility.decided},
       {"keeps_relations", mobility.keeps_relations},
       {"leaves_mode", mobility.leaves_mode}};
+  if (mobility.without_relations) {
+    const auto& w = *mobility.without_relations;
+    out["mobility"]["without_relations"] = WithoutRelationsJson(w.dof, w.t, w.r);
+  }
   if (m.numeric) {
     const engine::Verdict verdict = VerdictOfRow(*m.numeric);
     out["numeric"] = {{"dof", m.numeric->dof},
@@ -156,8 +163,12 @@ std::string MobilityNote(const catalog::MobilityRow& mobility) {
                        mobility.instantaneous_dof,
                        engine::MotionLabel(mobility.instantaneous_t, mobility.instantaneous_r));
   }
-  if (mobility.leaves_mode) note += "; operation mode of the relations, can leave it here";
-  if (!mobility.keeps_relations) note += "; the motion does not keep the declared relations";
+  if (!mobility.keeps_relations) note += "; no motion keeps the declared relations";
+  if (mobility.leaves_mode) note += "; can leave the motion of its relations here";
+  if (mobility.without_relations) {
+    const auto& w = *mobility.without_relations;
+    note += "; " + WithoutRelationsText(w.dof, w.t, w.r);
+  }
   return note;
 }
 
@@ -173,70 +184,26 @@ std::string NumericText(const catalog::MechanismRow& m) {
                      engine::VerdictText(verdict));
 }
 
-std::optional<engine::ArrangementPreset> PresetOption(const std::string& text,
-                                                      const char* flag) {
+std::optional<engine::ArrangementPreset> PresetOption(const std::string& text, const char* flag,
+                                                      const std::string& command) {
   if (text.empty()) return std::nullopt;
   const auto preset = engine::PresetFromName(text);
   if (!preset) {
-    throw Error(fmt::format("query: {} '{}': expected general, parallel, coplanar, concurrent "
+    throw Error(fmt::format("{}: {} '{}': expected general, parallel, coplanar, concurrent "
                             "or orthogonal",
-                            flag, text));
+                            command, flag, text));
   }
   return preset;
 }
 
-catalog::Filter FilterOf(const QueryOptions& options) {
-  catalog::Filter filter;
-  if (!options.poc.empty()) {
-    const auto [t, r] = catalog::ParseMotionLabel(options.poc);
-    filter.t = t;
-    filter.r = r;
-  }
-  // SQLite reads a negative LIMIT as none: "--limit -5" would list everything.
-  if (options.limit && *options.limit < 0) {
-    throw Error(fmt::format("query: --limit {} must be 0 or more", *options.limit));
-  }
-  const auto non_negative = [](const std::optional<int>& value, const char* flag) {
-    if (value && *value < 0) throw Error(fmt::format("query: {} {} must be 0 or more", flag, *value));
-  };
-  non_negative(options.max_joints, "--max-joints");
-  non_negative(options.max_prismatic, "--max-prismatic");
-  filter.dof = options.dof;
-  filter.legs = options.legs;
-  filter.max_overconstraints = options.max_overconstraints;
-  filter.max_leg_joints = options.max_joints;
-  filter.max_leg_prismatic = options.max_prismatic;
-  if (!options.leg_type.empty()) {
-    try {
-      filter.leg_type = catalog::NormalizeLegType(options.leg_type);
-    } catch (const Error& e) {
-      throw Error(fmt::format("query: --leg-type: {}", e.what()));
-    }
-  }
-  filter.base = PresetOption(options.base, "--base");
-  filter.platform = PresetOption(options.platform, "--platform");
-  filter.listed_only = !options.all;
-  filter.pure_only = options.pure;
-  if (!options.actuated.empty()) {
-    if (options.actuated != "base" && options.actuated != "any") {
-      throw Error(fmt::format(
-          "query: --actuated '{}': expected base (the best scheme's motors all on the base) or "
-          "any (some valid scheme)",
-          options.actuated));
-    }
-    filter.actuated_base = options.actuated == "base";
-    filter.actuated_any = true;
-  }
-  if (options.limit) filter.limit = *options.limit;
-  return filter;
-}
 
 void PrintCsvHeader(bool types) {
   std::cout << (types ? "count," : "")
             << "id,legs,joints,dof,t,r,label,base,platform,notation,loops,numeric_dof,"
                "numeric_t,numeric_r,full_cycle,agrees,mobility_class,instantaneous_dof,"
                "instantaneous_t,instantaneous_r,internal_dof,pure,actuation_status,schemes,"
-               "best_scheme,base_actuated,listed,hidden_reason,degeneracy\n";
+               "best_scheme,base_actuated,listed,hidden_reason,degeneracy,dof_without_relations,"
+               "label_without_relations\n";
 }
 
 void PrintCsvRow(const catalog::CatalogueEntry& e) {
@@ -271,8 +238,16 @@ void PrintCsvRow(const catalog::CatalogueEntry& e) {
                      ? fmt::format("{}", fmt::join(engine::DegeneracyKindNames(m.degeneracy->kinds), ", "))
                      : "none";
   }
-  std::cout << fmt::format("{},{},{}\n", listed ? 1 : 0,
+  std::cout << fmt::format("{},{},{},", listed ? 1 : 0,
                            listed ? "" : engine::HiddenReasonName(listing), CsvField(degeneracy));
+  // The closure's own motion where it differs (the view's columns of the
+  // same names).
+  if (mobility.without_relations) {
+    const auto& w = *mobility.without_relations;
+    std::cout << fmt::format("{},{}\n", w.dof, engine::MotionLabel(w.t, w.r));
+  } else {
+    std::cout << ",\n";
+  }
 }
 
 std::string TextRow(const catalog::CatalogueEntry& e) {
@@ -324,7 +299,7 @@ int RunQuery(const QueryOptions& options) {
     throw Error(fmt::format("query: --group-by '{}': the only grouping is 'type'",
                             options.group_by));
   }
-  const catalog::Filter filter = FilterOf(options);
+  const catalog::Filter filter = FilterOf(options, "query");
   catalog::CatalogueReader reader(options.db);
   if (options.group_by == "type") return RunTypes(reader, filter, options);
   if (options.json) {
@@ -347,6 +322,89 @@ int RunQuery(const QueryOptions& options) {
                            options.all ? "" : " (mobile, regular, free of degenerate geometry; "
                                               "--all shows every stored row)");
   return 0;
+}
+
+catalog::Filter FilterOf(const QueryOptions& options, const std::string& command) {
+  catalog::Filter filter;
+  if (!options.poc.empty()) {
+    const auto [t, r] = catalog::ParseMotionLabel(options.poc);
+    filter.t = t;
+    filter.r = r;
+  }
+  // SQLite reads a negative LIMIT as none: "--limit -5" would list everything.
+  if (options.limit && *options.limit < 0) {
+    throw Error(fmt::format("{}: --limit {} must be 0 or more", command, *options.limit));
+  }
+  const auto non_negative = [&command](const std::optional<int>& value, const char* flag) {
+    if (value && *value < 0) {
+      throw Error(fmt::format("{}: {} {} must be 0 or more", command, flag, *value));
+    }
+  };
+  non_negative(options.max_joints, "--max-joints");
+  non_negative(options.max_prismatic, "--max-prismatic");
+  filter.dof = options.dof;
+  filter.legs = options.legs;
+  filter.max_overconstraints = options.max_overconstraints;
+  filter.max_leg_joints = options.max_joints;
+  filter.max_leg_prismatic = options.max_prismatic;
+  if (!options.leg_type.empty()) {
+    try {
+      filter.leg_type = catalog::NormalizeLegType(options.leg_type);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: --leg-type: {}", command, e.what()));
+    }
+  }
+  filter.base = PresetOption(options.base, "--base", command);
+  filter.platform = PresetOption(options.platform, "--platform", command);
+  filter.listed_only = !options.all;
+  filter.pure_only = options.pure;
+  if (!options.actuated.empty()) {
+    if (options.actuated != "base" && options.actuated != "any") {
+      throw Error(fmt::format(
+          "{}: --actuated '{}': expected base (the best scheme's motors all on the base) or "
+          "any (some valid scheme)",
+          command, options.actuated));
+    }
+    filter.actuated_base = options.actuated == "base";
+    filter.actuated_any = true;
+  }
+  if (options.limit) filter.limit = *options.limit;
+  return filter;
+}
+
+std::string ShellQuoted(const std::string& text) {
+  const bool plain = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || std::string_view("._/+-").find(c) !=
+                                                                   std::string_view::npos;
+  });
+  if (plain) return text;
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string QueryCommandText(const QueryOptions& options) {
+  std::string text = "pocsynth query --db " + ShellQuoted(options.db);
+  const auto add = [&text](const char* flag, const std::string& value) {
+    if (!value.empty()) text += fmt::format(" {} {}", flag, ShellQuoted(value));
+  };
+  const auto add_number = [&text](const char* flag, const auto& value) {
+    if (value) text += fmt::format(" {} {}", flag, *value);
+  };
+  add("--poc", options.poc);
+  add_number("--dof", options.dof);
+  add_number("--legs", options.legs);
+  add_number("--max-overconstraints", options.max_overconstraints);
+  add_number("--max-joints", options.max_joints);
+  add_number("--max-prismatic", options.max_prismatic);
+  add("--leg-type", options.leg_type);
+  add("--base", options.base);
+  add("--platform", options.platform);
+  if (options.all) text += " --all";
+  if (options.pure) text += " --pure";
+  add("--actuated", options.actuated);
+  add_number("--limit", options.limit);
+  return text;
 }
 
 }  // namespace pocsynth::cli

@@ -41,6 +41,16 @@ std::string RowNumericText(const catalog::MechanismRow& m);
 /// checked".
 std::string RowActuationText(const catalog::MechanismRow& m);
 
+/// The catalogue filter of the options, checked; `command` ("query",
+/// "report") prefixes the messages. Throws pocsynth::Error.
+catalog::Filter FilterOf(const QueryOptions& options, const std::string& command);
+/// `text` as one shell word: as it is where it has only letters, digits and
+/// ._/+-, else in single quotes.
+std::string ShellQuoted(const std::string& text);
+/// "pocsynth query --db X --poc 3T --legs 3 --limit 6": the query command
+/// that lists the rows of these options.
+std::string QueryCommandText(const QueryOptions& options);
+
 /// Prints the matching mechanisms on stdout. Throws pocsynth::Error.
 int RunQuery(const QueryOptions& options);
 

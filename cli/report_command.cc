@@ -23,12 +23,6 @@ namespace pocsynth::cli {
 
 namespace {
 
-std::string Quoted(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
 // The analyze command of a row, with --leg options (what analyze reads on
 // every branch of the program).
 std::string AnalyzeCommand(const catalog::CatalogueEntry& entry) {
@@ -37,10 +31,10 @@ std::string AnalyzeCommand(const catalog::CatalogueEntry& entry) {
     return leg.id == entry.legs.front().id;
   });
   if (symmetric) {
-    command += " --leg " + Quoted(entry.legs.front().chain);
+    command += " --leg " + ShellQuoted(entry.legs.front().chain);
     if (entry.legs.size() > 1) command += fmt::format(" --legs {}", entry.legs.size());
   } else {
-    for (const auto& leg : entry.legs) command += " --leg " + Quoted(leg.chain);
+    for (const auto& leg : entry.legs) command += " --leg " + ShellQuoted(leg.chain);
   }
   if (entry.mechanism.base != engine::ArrangementPreset::kGeneral) {
     command += fmt::format(" --base {}", engine::PresetName(entry.mechanism.base));
@@ -55,25 +49,15 @@ std::string AnalyzeCommand(const catalog::CatalogueEntry& entry) {
 
 int RunReport(const ReportOptions& options) {
   if (options.out.empty()) throw InvalidMechanism("report: give -o FILE.html");
-  if (!std::filesystem::exists(options.db)) {
-    throw Error(fmt::format("report: {}: no such catalogue", options.db));
+  const QueryOptions& query_options = options.query;
+  if (!std::filesystem::exists(query_options.db)) {
+    throw Error(fmt::format("report: {}: no such catalogue", query_options.db));
   }
-  if (options.limit < 0) throw Error(fmt::format("report: --limit {} must be 0 or more", options.limit));
-  catalog::Filter filter;
-  std::string query = "pocsynth query --db " + Quoted(options.db);
-  if (!options.poc.empty()) {
-    const auto [t, r] = catalog::ParseMotionLabel(options.poc);
-    filter.t = t;
-    filter.r = r;
-    query += " --poc " + options.poc;
-  }
-  filter.dof = options.dof;
-  filter.legs = options.legs;
-  filter.limit = options.limit;
-  if (options.dof) query += fmt::format(" --dof {}", *options.dof);
-  if (options.legs) query += fmt::format(" --legs {}", *options.legs);
-  query += fmt::format(" --limit {}", options.limit);
-  catalog::CatalogueReader reader(options.db);
+  if (!query_options.group_by.empty()) throw Error("report: --group-by is query's alone");
+  // query's filter, so that the page lists exactly query's rows.
+  const catalog::Filter filter = FilterOf(query_options, "report");
+  const std::string query = QueryCommandText(query_options);
+  catalog::CatalogueReader reader(query_options.db);
   std::vector<draw::ReportRow> rows;
   for (const catalog::CatalogueEntry& entry : reader.Query(filter)) {
     const catalog::MechanismRow& m = entry.mechanism;
@@ -96,7 +80,7 @@ int RunReport(const ReportOptions& options) {
     rows.push_back(std::move(row));
   }
   std::ofstream file(options.out, std::ios::binary);
-  file << draw::HtmlReport("pocsynth catalogue: " + options.db, query, rows);
+  file << draw::HtmlReport("pocsynth catalogue: " + query_options.db, query, rows);
   file.close();
   if (!file) throw Error(fmt::format("report: {}: cannot write the file", options.out));
   std::cout << fmt::format("{} mechanisms -> {}\n", rows.size(), options.out);

@@ -2,17 +2,20 @@
 // drawing, notation, results and the command that analyses it.
 #pragma once
 
-#include <optional>
 #include <string>
+
+#include "cli/query_command.h"
 
 namespace pocsynth::cli {
 
 struct ReportOptions {
-  std::string db = "catalogue.db";
-  std::string poc;  ///< motion label filter, "1T2R"
-  std::optional<int> dof;
-  std::optional<int> legs;
-  long long limit = 20;
+  /// query's filters and limit (20 rows unless given): the page shows
+  /// exactly the rows `query` lists for them.
+  QueryOptions query = [] {
+    QueryOptions q;
+    q.limit = 20;
+    return q;
+  }();
   std::string out;  ///< -o report.html
   bool animate = false;
 };

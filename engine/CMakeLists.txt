@@ -25,6 +25,7 @@ add_library(pocsynth_engine
   notation/mechanism_notation.cc
   realisation/direction_realisation.cc
   realisation/geometric_realisation.cc
+  realisation/forced_relations.cc
   numeric/subspace.cc
   numeric/rank.cc
   numeric/twist_space.cc

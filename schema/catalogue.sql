@@ -1,4 +1,4 @@
--- pocsynth catalogue schema, version 5 (documented in schema/README.md).
+-- pocsynth catalogue schema, version 6 (documented in schema/README.md).
 -- Version 2: dof, t, r, label and the query key hold the finite mobility
 -- (design.md section 7); the column motion holds its class and the
 -- first-order figures. Version 3: the column actuation holds the valid
@@ -6,8 +6,10 @@
 -- (motion bits 19-20). Version 5: the degenerate geometry of every mobile row
 -- (motion bits 18-22; the rarer flags move to 23-25), so that the default
 -- listing (the view column listed)
--- is decided when the row is written. An older catalogue is refused, never
--- misread.
+-- is decided when the row is written. Version 6: every figure is the declared
+-- topology's (the loop closure with the declared relations), the closure's
+-- own motion where it differs beside it (motion bits 26-35). An older
+-- catalogue is refused, never misread.
 --
 -- This file is embedded in the program at build time and executed as one
 -- script on a new catalogue; every statement is idempotent (IF NOT EXISTS,
@@ -20,7 +22,7 @@ CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
   value NOT NULL
 ) WITHOUT ROWID;
-INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 5);
+INSERT OR IGNORE INTO meta (key, value) VALUES ('schema_version', 6);
 
 -- Base/platform arrangement presets (mechanism-format.md section 4); the id
 -- is the value stored in mechanisms.code.
@@ -161,13 +163,24 @@ CREATE TABLE IF NOT EXISTS leg_sets (
 --   bit  23     undecided       the finite analysis could not decide: dof,
 --                               t, r are the first-order figures (v3; bit 18
 --                               before v5)
---   bit  24     leaves mode     the figures are the operation mode that keeps
---                               the declared relations, which the mechanism
---                               can leave at this configuration (v4; bit 19
+--   bit  24     leaves mode     the loop closure alone also moves along a
+--                               motion that breaks a declared relation here,
+--                               while the declared topology moves (v4; bit 19
 --                               before v5)
---   bit  25     breaks relations  no motion keeps the declared relations: the
---                               figures are the mechanism's motion (v4; bit 20
---                               before v5)
+--   bit  25     breaks relations  no motion keeps the declared relations
+--                               while the closure alone moves: the declared
+--                               topology is rigid (dof 0), no type (v4; bit 20
+--                               before v5; until v5 the figures were then the
+--                               closure's motion)
+--   bit  26     without relations  the closure alone moves otherwise than the
+--                               declared topology; bits 27-35 say how (v6)
+--   bits 27-31  dof without relations   the closure's own finite dof (v6)
+--   bits 32-33  t without relations
+--   bits 34-35  r without relations
+--
+-- Every figure above (dof, t, r, class, pure, internal dof, actuation) is the
+-- declared topology's: the loop closure with the equations of every declared
+-- relation (design.md section 7).
 --
 -- actuation, the valid actuation schemes (engine/analysis/actuation.h): NULL when not
 -- checked (checked with the numeric check, so never with --verify none);
@@ -264,14 +277,26 @@ SELECT id, leg_ref,
   1 - ((motion >> 23) & 1) AS finite_decided,
   (motion >> 24) & 1 AS leaves_mode,
   1 - ((motion >> 25) & 1) AS keeps_relations,
+  CASE WHEN (motion >> 26) & 1 THEN (motion >> 27) & 31 END AS dof_without_relations,
+  CASE WHEN (motion >> 26) & 1 THEN (motion >> 32) & 3 END AS t_without_relations,
+  CASE WHEN (motion >> 26) & 1 THEN (motion >> 34) & 3 END AS r_without_relations,
+  -- The closure's own motion type where it differs ("3R"), NULL elsewhere.
+  CASE WHEN (motion >> 26) & 1 THEN
+    CASE WHEN (motion >> 32) & 15 = 0 THEN '0' ELSE
+      CASE WHEN (motion >> 32) & 3 > 0 THEN ((motion >> 32) & 3) || 'T' ELSE '' END ||
+      CASE WHEN (motion >> 34) & 3 > 0 THEN ((motion >> 34) & 3) || 'R' ELSE '' END
+    END
+  END AS label_without_relations,
   (motion >> 18) & 1 AS degeneracy_checked,
   -- The kinds of degenerate geometry found as a mask (bit k = degeneracy_kinds
   -- id k); NULL when not looked for (rigid rows).
   CASE WHEN (motion >> 18) & 1 THEN (motion >> 19) & 15 END AS degeneracy,
-  -- The default listing of `pocsynth query`: mobile (finite dof > 0),
-  -- decided, regular, free of degenerate geometry; hidden_reason is the
-  -- first of these that fails (engine::MechanismSummary::Listing).
-  CASE WHEN (code >> 13) & 31 = 0 THEN 'rigid'
+  -- The default listing of `pocsynth query`: a declared topology that some
+  -- motion keeps, mobile (finite dof > 0), decided, regular, free of
+  -- degenerate geometry; hidden_reason is the first of these that fails
+  -- (engine::MechanismSummary::Listing).
+  CASE WHEN (motion >> 25) & 1 THEN 'relations-not-kept'
+       WHEN (code >> 13) & 31 = 0 THEN 'rigid'
        WHEN (motion >> 23) & 1 THEN 'undecided'
        WHEN motion & 3 <> 0 THEN 'not-regular'
        WHEN (motion >> 19) & 15 <> 0 THEN 'degenerate'
@@ -336,7 +361,7 @@ SELECT m.id,
        ns.name AS numeric_status, m.poc_key,
        mc.name AS mobility_class, m.instantaneous_dof, m.instantaneous_t,
        m.instantaneous_r, m.internal_dof, m.pure, m.compared, m.finite_decided,
-       m.leaves_mode, m.keeps_relations,
+       m.leaves_mode, m.keeps_relations, m.dof_without_relations, m.label_without_relations,
        m.actuation_status, m.schemes,
        -- "1/1/1": per leg its driven joints, legs joined by '/'.
        CASE WHEN m.best_scheme_mask IS NOT NULL THEN

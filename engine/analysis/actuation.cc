@@ -28,6 +28,7 @@
 
 #include "engine/error.h"
 #include "engine/numeric/loop_kinematics.h"
+#include "engine/numeric/relation_residuals.h"
 #include "engine/numeric/screw_check.h"
 #include "engine/numeric/twist_space.h"
 
@@ -230,10 +231,21 @@ void ActuationAnalysis::Prepare(const FiniteMobility& mobility) {
   }
   const LoopKinematics kinematics(mechanism, realisation);
   const int total = kinematics.total();
-  if (kinematics.legs() == 1) {
+  // The declared topology's motion (FiniteMobility): the closure with the
+  // declared relations' equations. Where the closure's motion keeps them
+  // their rows vanish on its kernel and change nothing.
+  const RelationResiduals relations(mechanism);
+  if (kinematics.legs() == 1 && relations.empty()) {
     kernel_ = Eigen::MatrixXd::Identity(total, total);
   } else {
-    const Eigen::MatrixXd jacobian = ClosureJacobian(kinematics.home(), total);
+    Eigen::MatrixXd jacobian;
+    if (relations.empty()) {
+      jacobian = ClosureJacobian(kinematics.home(), total);
+    } else {
+      LoopState home;
+      kinematics.Evaluate(JointVector::Zero(total), home);
+      jacobian = KeepingJacobian(kinematics, home, kinematics.MovedAxes(home), relations);
+    }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
     const RankDecision rank = DecideRank(svd.singularValues(), 1.0);
     if (!rank.clear) {
@@ -259,7 +271,8 @@ void ActuationAnalysis::Prepare(const FiniteMobility& mobility) {
   }
   if (static_cast<int>(kernel_.cols()) != mobility.dof || dof_ != mobility.t + mobility.r) {
     reason_ = fmt::format(
-        "the closure kernel ({} DOF, platform {}) differs from the finite mobility ({} DOF, "
+        "the kernel at the reference configuration ({} DOF, platform {}) differs from the "
+        "finite mobility ({} DOF, "
         "platform {})",
         kernel_.cols(), dof_, mobility.dof, mobility.t + mobility.r);
     return;

@@ -2,6 +2,7 @@
 // closure Jacobian at one generic realisation for the idle joints.
 #include "engine/analysis/degenerate_geometry.h"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -12,6 +13,8 @@
 #include <fmt/ranges.h>
 
 #include "engine/error.h"
+#include "engine/numeric/loop_kinematics.h"
+#include "engine/numeric/relation_residuals.h"
 #include "engine/numeric/screw_check.h"
 #include "engine/realisation/geometric_realisation.h"
 
@@ -29,6 +32,42 @@ std::string RefsText(const std::vector<JointRef>& joints) {
   return fmt::format("{}", fmt::join(refs, ", "));
 }
 
+// Whether an arrangement states `relation` (or a stronger one that implies
+// it: coaxial implies a common point) between the end joints of legs a and
+// b: a designed coincidence, topology rather than degeneracy (Exechon's two
+// base U axes, coaxial by its base matrix).
+bool States(const Arrangement& arrangement, int a, int b, Relation relation) {
+  const auto implies = [relation](Relation stated) {
+    return stated == relation ||
+           (relation == Relation::kCommonPoint && stated == Relation::kCoaxial);
+  };
+  switch (arrangement.preset) {
+    case ArrangementPreset::kConcurrent: return implies(Relation::kCommonPoint);
+    case ArrangementPreset::kMatrix:
+      return implies(static_cast<Relation>(arrangement.matrix[a][b]));
+    default: return false;
+  }
+}
+
+// Legs whose coincidence in one class the arrangements state, joined: two
+// legs are joined where `stated(a, b)`. True when the legs in `legs` are not
+// all joined (some coincidence among them is stated by nothing).
+bool UnstatedAmong(const std::set<int>& legs, const std::function<bool(int, int)>& stated) {
+  std::map<int, int> parent;
+  for (int l : legs) parent[l] = l;
+  const std::function<int(int)> find = [&](int l) {
+    return parent[l] == l ? l : parent[l] = find(parent[l]);
+  };
+  for (int a : legs) {
+    for (int b : legs) {
+      if (a < b && stated(a, b)) parent[find(a)] = find(b);
+    }
+  }
+  std::set<int> roots;
+  for (int l : legs) roots.insert(find(l));
+  return roots.size() > 1;
+}
+
 void FindCoaxialJoints(const Mechanism& mechanism, std::vector<Degeneracy>& found) {
   const Closure& closure = mechanism.closure();
   std::map<int, std::vector<int>> by_line;  // line class -> revolute joints, in order
@@ -37,8 +76,21 @@ void FindCoaxialJoints(const Mechanism& mechanism, std::vector<Degeneracy>& foun
   }
   for (const auto& [line, joints] : by_line) {
     std::set<int> legs;
-    for (int g : joints) legs.insert(mechanism.RefOf(g).leg);
+    // Per leg, whether its first / last joint is on the line.
+    std::map<int, bool> first;
+    std::map<int, bool> last;
+    for (int g : joints) {
+      const JointRef ref = mechanism.RefOf(g);
+      legs.insert(ref.leg);
+      first[ref.leg] = first[ref.leg] || ref.joint == 0;
+      last[ref.leg] = last[ref.leg] || ref.joint == mechanism.joint_count(ref.leg) - 1;
+    }
     if (legs.size() < 2) continue;
+    const auto stated = [&](int a, int b) {
+      return (first[a] && first[b] && States(mechanism.base(), a, b, Relation::kCoaxial)) ||
+             (last[a] && last[b] && States(mechanism.platform(), a, b, Relation::kCoaxial));
+    };
+    if (!UnstatedAmong(legs, stated)) continue;
     Degeneracy degeneracy{DegeneracyKind::kCoaxialJoints, {}, {}};
     for (int g : joints) degeneracy.joints.push_back(mechanism.RefOf(g));
     degeneracy.text = fmt::format("{} coaxial (joints of different legs on one line)",
@@ -51,6 +103,9 @@ void FindCoincidentCentres(const Mechanism& mechanism, std::vector<Degeneracy>& 
   const Closure& closure = mechanism.closure();
   // point class -> first joint of each leg's centre in it, one per leg.
   std::map<int, std::vector<JointRef>> centres;
+  // point class -> leg -> whether its centre there holds its first / last joint.
+  std::map<int, std::map<int, bool>> at_base;
+  std::map<int, std::map<int, bool>> at_platform;
   for (int l = 0; l < mechanism.leg_count(); ++l) {
     const int f = mechanism.joint_count(l);
     std::set<int> classes_of_leg;
@@ -68,12 +123,24 @@ void FindCoincidentCentres(const Mechanism& mechanism, std::vector<Degeneracy>& 
       const bool whole_leg = j == 0 && end == f;
       if (point >= 0 && end - j >= 2 && !whole_leg && classes_of_leg.insert(point).second) {
         centres[point].push_back(JointRef{l, j});
+        at_base[point][l] = j == 0;
+        at_platform[point][l] = end == f;
       }
       j = end;
     }
   }
   for (auto& [point, joints] : centres) {
     if (joints.size() < 2) continue;
+    std::set<int> legs;
+    for (const JointRef& ref : joints) legs.insert(ref.leg);
+    auto& base = at_base[point];
+    auto& platform = at_platform[point];
+    const auto stated = [&](int a, int b) {
+      return (base[a] && base[b] && States(mechanism.base(), a, b, Relation::kCommonPoint)) ||
+             (platform[a] && platform[b] &&
+              States(mechanism.platform(), a, b, Relation::kCommonPoint));
+    };
+    if (!UnstatedAmong(legs, stated)) continue;
     Degeneracy degeneracy{DegeneracyKind::kCoincidentCentres, joints, {}};
     degeneracy.text = fmt::format("the S/U centres at {} are one point", RefsText(joints));
     found.push_back(std::move(degeneracy));
@@ -128,7 +195,19 @@ void FindIdleJoints(const Mechanism& mechanism, std::uint64_t seed, DegenerateGe
       out.idle_detail = "no generic geometry: " + realisation.non_generic;
       return;
     }
-    const Eigen::MatrixXd jacobian = ClosureJacobian(mechanism, realisation);
+    // The declared topology's velocities: the loops closed and the declared
+    // relations kept (a joint that only a motion breaking them turns is
+    // idle in the topology).
+    const RelationResiduals relations(mechanism);
+    Eigen::MatrixXd jacobian;
+    if (relations.empty()) {
+      jacobian = ClosureJacobian(mechanism, realisation);
+    } else {
+      const LoopKinematics kinematics(mechanism, realisation);
+      LoopState home;
+      kinematics.Evaluate(JointVector::Zero(n), home);
+      jacobian = KeepingJacobian(kinematics, home, kinematics.MovedAxes(home), relations);
+    }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
     Eigen::VectorXd singular = Eigen::VectorXd::Zero(n);
     singular.head(svd.singularValues().size()) = svd.singularValues();

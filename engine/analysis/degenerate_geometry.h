@@ -25,11 +25,15 @@ inline constexpr std::uint64_t kDefaultDegeneracySeed = 0xde9e;
 /// The values are stored (a catalogue row's degeneracy bits, bit k = kind k):
 /// append new kinds, never renumber.
 enum class DegeneracyKind : std::uint8_t {
-  /// Revolute joints of different legs on one line: the arrangement made
-  /// them coaxial (`base parallel, platform concurrent` of R||R||R).
+  /// Revolute joints of different legs on one line that no arrangement
+  /// states coaxial: the relations made them so (`base parallel, platform
+  /// concurrent` of R||R||R). A coaxiality the base or platform matrix states
+  /// is topology (the Exechon's two base U axes).
   kCoaxialJoints = 0,
   /// S or U centres (two or three neighbouring revolute joints of one leg
-  /// through one point, not the whole leg) of different legs at one point.
+  /// through one point, not the whole leg) of different legs at one point,
+  /// where no arrangement states that point (a concurrent preset or matrix
+  /// joining the centres' first or last joints does).
   kCoincidentCentres = 1,
   /// A leg whose every joint is prismatic.
   kPrismaticLeg = 2,
@@ -61,11 +65,13 @@ struct DegenerateGeometry {
   bool any() const { return !found.empty(); }
 };
 
-/// Flags the degenerate geometry of `mechanism`. The first three kinds are
-/// read from the closure. Idle joints are a first-order criterion: a joint
-/// is idle when its rate is zero on every vector of the kernel of the
-/// closure Jacobian at a generic realisation (the velocities that keep the
-/// loops closed). A joint idle at first order is idle in every finite
+/// Flags the degenerate geometry of `mechanism`: coincidences that nothing
+/// states, and joints that never move. The first three kinds are read from
+/// the closure and the arrangements. Idle joints are a first-order
+/// criterion: a joint is idle when its rate is zero on every vector of the
+/// kernel of the closure Jacobian with the declared relations' equations at a
+/// generic realisation (the velocities that keep the loops closed and the
+/// relations). A joint idle at first order is idle in every finite
 /// motion; a joint that moves only instantaneously (a shaky mechanism) is
 /// not flagged. Rigid mechanisms (an empty kernel) report no idle joints:
 /// every joint is idle there, and DOF 0 says it. Does not throw for a

@@ -8,28 +8,16 @@
 
 namespace pocsynth::engine {
 
-/// A route's finite result is that of the declared relations: its sampled
-/// motion kept them, or the configuration is regular (the finite result is
-/// then the first-order one whatever the motion does to the relations; the
-/// catalogue flags the lost relation as not full-cycle).
-inline bool KeepsRelations(const FiniteMobility& mobility) {
-  return mobility.keeps_relations ||
-         mobility.mobility_class == MobilityClass::kRegular;
-}
-
 /// Both routes decided a finite result of the declared topology: the numeric
 /// rank decisions were clear (a failed walk leaves them standing), a generic
-/// geometry exists, both finite analyses decided, and where a configuration
-/// is not regular, its sampled motion kept the declared relations (a motion
-/// that breaks them leaves the topology the relations describe, and the two
-/// routes may sample different such motions).
+/// geometry exists, and both finite analyses decided (each is the motion that
+/// keeps the declared relations, FiniteMobility).
 inline bool EnginesComparable(const PocResult& poc,
                               const NumericResult& numeric) {
   return numeric.status != NumericStatus::kAmbiguousRank &&
          numeric.status != NumericStatus::kNoGeometry &&
          numeric.finite.decided &&
-         poc.status != PocStatus::kUndecidedGeometry && poc.mobility.decided &&
-         (KeepsRelations(poc.mobility) && KeepsRelations(numeric.finite));
+         poc.status != PocStatus::kUndecidedGeometry && poc.mobility.decided;
 }
 
 /// Comparable, and the finite DOF, t and r equal in both (the contract's
@@ -67,7 +55,7 @@ inline const char* NotComparedReason(NumericStatus status) {
     case NumericStatus::kAmbiguousRank: return "no clear rank at any sampled geometry";
     case NumericStatus::kNoGeometry: return "the relations do not fix a generic geometry";
     default:
-      return "a finite mobility is undecided, or its sampled motion breaks a declared relation";
+      return "a finite mobility is undecided";
   }
 }
 
@@ -80,9 +68,7 @@ inline const char* NotComparedReason(const PocResult& poc, const NumericResult& 
   if (poc.status == PocStatus::kUndecidedGeometry) {
     return NotComparedReason(NumericStatus::kNoGeometry);
   }
-  if (!poc.mobility.decided || !numeric.finite.decided) return "a finite mobility is undecided";
-  return "the finite motion breaks a declared relation (the mechanism leaves the topology its "
-         "relations describe)";
+  return "a finite mobility is undecided";
 }
 
 }  // namespace pocsynth::engine

@@ -5,6 +5,7 @@
 
 #include "engine/analysis/engine_agreement.h"
 #include "engine/error.h"
+#include "engine/realisation/forced_relations.h"
 
 namespace pocsynth::engine {
 
@@ -18,7 +19,13 @@ MechanismSummary SummaryOf(const PocResult& poc, const NumericResult* numeric,
   out.status = poc.status;
   const FiniteMobility& m = poc.mobility;
   out.mobility = {m.mobility_class, m.instantaneous_dof, m.instantaneous_t, m.instantaneous_r,
-                  m.internal_dof, m.pure, m.decided, m.leaves_mode, m.keeps_relations};
+                  m.internal_dof, m.pure, m.decided, m.leaves_mode, m.keeps_relations,
+                  std::nullopt};
+  if (m.without_relations) {
+    out.mobility.without_relations =
+        MobilitySummary::Figures{m.without_relations->dof, m.without_relations->t,
+                                 m.without_relations->r};
+  }
   if (numeric != nullptr) {
     out.numeric = NumericSummary{numeric->dof,          numeric->t,
                                  numeric->r,            numeric->full_cycle,
@@ -57,21 +64,29 @@ std::optional<MechanismAnalysis> TryAnalyseMechanism(const Mechanism& mechanism,
   std::optional<Realisation> geometry = TryRealiseGeometry(mechanism, kDefaultPocSeed, why);
   if (!geometry) return std::nullopt;
   MechanismAnalysis out;
+  // The mechanism-level closure: relations the legs and arrangements force
+  // together join the closure before anything is analysed.
+  std::optional<Mechanism> forced;
+  if (!geometry->generic) {
+    forced = mechanism;
+    out.forced_relations = AddForcedRelations(*forced, *geometry, kDefaultPocSeed);
+  }
+  const Mechanism& analysed = out.forced_relations.empty() ? mechanism : *forced;
   out.geometry = std::move(*geometry);
-  out.poc = AnalyzePoc(mechanism, out.geometry, options.name_directions, options.finite_mobility);
+  out.poc = AnalyzePoc(analysed, out.geometry, options.name_directions, options.finite_mobility);
   const bool mobile_first_order = out.poc.mobility.instantaneous_dof > 0;
   const auto runs = [](RunWhen when, bool condition) {
     return when == RunWhen::kAlways || (when == RunWhen::kIfMobile && condition);
   };
   if (runs(options.numeric_check, mobile_first_order)) {
-    out.numeric = CheckNumerically(mechanism);
+    out.numeric = CheckNumerically(analysed);
   }
   if (runs(options.actuation, out.numeric.has_value())) {
-    out.schemes = ActuationAnalysis(mechanism, out.geometry, out.poc).Schemes(
+    out.schemes = ActuationAnalysis(analysed, out.geometry, out.poc).Schemes(
         options.listed_schemes);
   }
   if (runs(options.degeneracy, out.poc.dof > 0)) {
-    out.degenerate = FindDegenerateGeometry(mechanism);
+    out.degenerate = FindDegenerateGeometry(analysed);
   }
   out.summary = SummaryOf(out.poc, out.numeric ? &*out.numeric : nullptr,
                           out.schemes ? &*out.schemes : nullptr,

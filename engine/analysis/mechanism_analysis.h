@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/analysis/mechanism_summary.h"
 #include "engine/model/mechanism.h"
@@ -45,6 +46,9 @@ struct AnalysisOptions {
 /// a catalogue row stores (filled from them, never copied field by field
 /// elsewhere).
 struct MechanismAnalysis {
+  /// Relations the legs and arrangements force together, added to the
+  /// closure before the analysis (AddForcedRelations; their texts).
+  std::vector<std::string> forced_relations;
   Realisation geometry;  ///< the POC route's realisation (kDefaultPocSeed)
   PocResult poc;
   std::optional<NumericResult> numeric;
@@ -53,8 +57,9 @@ struct MechanismAnalysis {
   MechanismSummary summary;
 };
 
-/// Runs the sequence on `mechanism`. Throws InvalidMechanism when no geometry
-/// realises its relations.
+/// Runs the sequence on `mechanism`, with the relations its legs and
+/// arrangements force added to its closure. Throws InvalidMechanism when no
+/// geometry realises its relations.
 MechanismAnalysis AnalyseMechanism(const Mechanism& mechanism, const AnalysisOptions& options);
 /// The same where no geometry realising the relations is an expected outcome
 /// (an enumeration): nullopt, with the message in `why` if given. Throws

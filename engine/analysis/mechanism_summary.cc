@@ -8,6 +8,7 @@ namespace pocsynth::engine {
 const char* HiddenReasonName(HiddenReason reason) {
   switch (reason) {
     case HiddenReason::kListed: return "listed";
+    case HiddenReason::kRelationsNotKept: return "relations-not-kept";
     case HiddenReason::kRigid: return "rigid";
     case HiddenReason::kUndecided: return "undecided";
     case HiddenReason::kNotRegular: return "not-regular";
@@ -25,6 +26,7 @@ HiddenReason MechanismSummary::Listing() const {
   // The default query's order of checks (schema/catalogue.sql's view writes
   // the same CASE): a designer is shown mobile, decided, regular mechanisms
   // that one would build.
+  if (!mobility.keeps_relations) return HiddenReason::kRelationsNotKept;
   if (dof == 0) return HiddenReason::kRigid;
   if (!mobility.decided) return HiddenReason::kUndecided;
   if (mobility.mobility_class != MobilityClass::kRegular) return HiddenReason::kNotRegular;

@@ -25,13 +25,23 @@ struct MobilitySummary {
   /// False when the finite analysis could not decide (FiniteMobility::
   /// decided): dof, t, r are then the first-order figures.
   bool decided = true;
-  /// The result follows the operation mode of the declared relations, which
-  /// the mechanism can leave at the reference configuration
-  /// (FiniteMobility::leaves_mode).
+  /// The closure alone also moves along a motion that breaks a declared
+  /// relation, while the declared topology moves (FiniteMobility::
+  /// leaves_mode).
   bool leaves_mode = false;
-  /// False when no motion keeps the declared relations: the figures are the
-  /// mechanism's motion, not of its declared topology.
+  /// False when no motion keeps the declared relations while the closure
+  /// alone moves: the declared topology is rigid, not a type.
   bool keeps_relations = true;
+  /// The closure's own finite motion where it differs from the declared
+  /// topology's (FiniteMobility::without_relations; each figure in the ranges
+  /// above).
+  struct Figures {
+    int dof = 0;
+    int t = 0;
+    int r = 0;
+    friend bool operator==(const Figures&, const Figures&) = default;
+  };
+  std::optional<Figures> without_relations;
 
   friend bool operator==(const MobilitySummary&, const MobilitySummary&) = default;
 };
@@ -79,12 +89,16 @@ struct DegeneracySummary {
 /// the first that applies is the reason.
 enum class HiddenReason : std::uint8_t {
   kListed,       ///< shown
+  /// No motion keeps the declared relations although the closure alone
+  /// moves: the declared topology is rigid and the row is no type.
+  kRelationsNotKept,
   kRigid,        ///< finite DOF 0
   kUndecided,    ///< the finite analysis could not decide
   kNotRegular,   ///< a shaky or singular reference configuration
   kDegenerate,   ///< degenerate geometry (coaxial joints, idle joints, ...)
 };
-/// "listed", "rigid", "undecided", "not-regular", "degenerate": the view's
+/// "listed", "relations-not-kept", "rigid", "undecided", "not-regular",
+/// "degenerate": the view's
 /// hidden_reason (NULL for listed) and the JSON's.
 const char* HiddenReasonName(HiddenReason reason);
 

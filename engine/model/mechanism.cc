@@ -214,4 +214,15 @@ bool Mechanism::TryApplyArrangement(const Arrangement& arrangement, bool last_jo
   return true;
 }
 
+bool Mechanism::TryAddForced(int a, int b, Relation relation, std::string* why) {
+  // On a copy: a closure that refused a relation is unusable.
+  Closure closure = closure_;
+  if (!closure.TryAdd(a, b, relation, "a relation the legs and arrangements force", why) ||
+      !closure.TryFinalize(why)) {
+    return false;
+  }
+  closure_ = std::move(closure);
+  return true;
+}
+
 }  // namespace pocsynth::engine

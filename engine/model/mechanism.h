@@ -37,6 +37,12 @@ class Mechanism {
                                         Arrangement base, Arrangement platform,
                                         std::string name = {}, std::string* why = nullptr);
 
+  /// Adds a relation that the legs and the arrangements force together (one
+  /// every generic realisation shows although the closure does not derive it:
+  /// engine/realisation/forced_relations.h) and closes again. False, the
+  /// mechanism unchanged, when it contradicts the closure (`why` says how).
+  bool TryAddForced(int a, int b, Relation relation, std::string* why = nullptr);
+
   const std::string& name() const { return name_; }
   const LegSpec& leg(int l) const { return *legs_[l]; }
   const Arrangement& base() const { return base_; }

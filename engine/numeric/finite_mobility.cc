@@ -188,7 +188,7 @@ class LocalDimensionTest {
                 FiniteMobility& out) {
     const int m0 = reference_.dof;
     // The largest component reached: the closure's own motion. Which motion
-    // keeps the declared relations is FollowOperationMode's question (a
+    // keeps the declared relations is KeepDeclaredRelations' question (a
     // landing that happens to keep them may sit on a thinner part of a
     // larger motion).
     int chosen = -1;
@@ -413,72 +413,83 @@ const char* FiniteMethodName(FiniteMethod method) {
 
 namespace {
 
-FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first,
-                       const FiniteOptions& options);
-
-// At a shaky or singular q0 the configurations that keep the declared
-// relations (the closure and the relation equations together) are sampled
-// the same way. Where a sampled motion of the closure alone broke a relation
-// and they form a piece of the configuration space of their own, an
-// operation mode, the result is that mode's motion and says the mechanism
-// can leave it at q0; where they are larger than that sampled motion, the
-// sample missed them and the result is theirs. Otherwise `finite` stays the
-// closure's sampled motion.
-void FollowOperationMode(const LoopKinematics& kinematics, const FirstOrder& first,
-                         const FiniteOptions& options, FiniteMobility& finite) {
-  const RelationResiduals relations(kinematics.mechanism());
-  if (relations.empty()) return;
+// The configurations that keep the declared relations, sampled as the
+// closure's are: the local dimension test on the loop closure and the
+// relation equations together, from their first order at q0 (rigid where
+// that first order is; undecided ones take its figures).
+FiniteMobility DeclaredMotion(const LoopKinematics& kinematics, const RelationResiduals& relations,
+                              const FiniteOptions& options) {
   LoopState home;
   kinematics.Evaluate(JointVector::Zero(kinematics.total()), home);
-  const FirstOrder mode_first = FirstOrderKeeping(kinematics, home, relations, kReferenceRule);
-  if (!mode_first.clear || !mode_first.platform_clear || mode_first.dof == 0) return;
+  const FirstOrder keeping = FirstOrderKeeping(kinematics, home, relations, kReferenceRule);
+  FiniteMobility out;
+  if (!keeping.clear || !keeping.platform_clear) {
+    AsInstantaneous(keeping, out);
+    out.decided = false;
+    out.detail = "the rank of the closure with the declared relations is unclear";
+    return out;
+  }
+  if (keeping.dof == 0) return out;  // rigid at first order: rigid
   FiniteOptions mode_options = options;
   mode_options.seed = DeriveSeed(options.seed, 0x30de);
-  LocalDimensionTest test(kinematics, mode_first, mode_options, &relations);
+  LocalDimensionTest test(kinematics, keeping, mode_options, &relations);
   FiniteMobility mode = test.Run();
-  const JointVector* landing = test.ChosenLanding();
-  if (!mode.decided || mode.dof == 0 || landing == nullptr) return;
-  // The relations' configurations are a component of their own when they
-  // have the largest dimension of the configuration space at q0 (a piece of
-  // that dimension inside it is one), or when at a generic one of them the
-  // closure alone allows no other motion.
-  LoopState there;
-  kinematics.Evaluate(*landing, there);
-  const FirstOrder unrestricted = FirstOrderAt(there.twists, kinematics.total(), kSampleRule);
-  const bool smooth_there = unrestricted.clear && unrestricted.dof == mode.dof;
-  // The mode's configurations lie in the configuration space: a mode larger
-  // than the sampled motion of the closure alone shows that sample missed it
-  // (Newton drawn back to q0 along a thin cusp of a singular configuration).
-  const bool larger = mode.dof > finite.dof;
-  if (finite.keeps_relations && !larger) return;
-  if (mode.dof != finite.dof && !smooth_there && !larger) return;
-  const bool left = !finite.keeps_relations;
-  const std::string broken = left ? finite.detail : std::string();
-  finite = mode;
-  // Against the closure's first order: regular where it is the mode's,
-  // singular where it drops to the mode's at the nearby configuration,
-  // shaky where it stays above it.
-  finite.mobility_class = mode.dof == first.dof ? MobilityClass::kRegular
-                          : smooth_there        ? MobilityClass::kSingular
-                                                : MobilityClass::kShaky;
-  finite.leaves_mode = left;
-  finite.keeps_relations = true;
-  finite.detail = broken;
+  if (!mode.decided) AsInstantaneous(keeping, mode);
+  return mode;
 }
 
-}  // namespace
-
-FiniteMobility AnalyseFiniteMobility(const Mechanism& mechanism,
-                                     const Realisation& realisation,
-                                     const FiniteOptions& options) {
-  const LoopKinematics kinematics(mechanism, realisation);
-  return Analyse(kinematics, FirstOrderAt(kinematics.home(), kinematics.total()), options);
+// Makes the closure's finite result `closure` the declared topology's
+// (design.md section 7); `sampled` says whether the figures are now those of
+// the closure with the relation equations. A smooth motion of the closure
+// whose sample kept the relations is theirs (V is smooth at a regular q0: the
+// relations hold on all of it near q0 or on a thinner part, which a sample at
+// the test radius leaves by far more than the check's tolerance). Otherwise
+// the relations' own configurations are sampled: where the closure's motion
+// broke a relation they are the answer, and the closure's figures a separate
+// fact; where it kept them at a shaky or singular q0, the sample may have
+// missed a larger motion of theirs (Newton drawn back to q0 along a thin
+// cusp), which then stands.
+FiniteMobility KeepDeclaredRelations(const LoopKinematics& kinematics,
+                                     const FiniteOptions& options, FiniteMobility closure,
+                                     bool& sampled) {
+  sampled = false;
+  if (!closure.decided) return closure;
+  const bool broke = !closure.keeps_relations;
+  if (!broke && closure.mobility_class == MobilityClass::kRegular) return closure;
+  const RelationResiduals relations(kinematics.mechanism());
+  if (relations.empty()) return closure;
+  FiniteMobility mode = DeclaredMotion(kinematics, relations, options);
+  // The instantaneous figures stay the closure's first order (the POC
+  // equations' figures), whichever motion the result follows.
+  mode.instantaneous_dof = closure.instantaneous_dof;
+  mode.instantaneous_t = closure.instantaneous_t;
+  mode.instantaneous_r = closure.instantaneous_r;
+  if (!broke) {
+    if (!mode.decided || mode.dof <= closure.dof) return closure;
+    sampled = true;
+    mode.follows_relations = true;
+    return mode;
+  }
+  sampled = true;
+  mode.follows_relations = true;
+  // The relations' configurations lie in the closure's: where their motion
+  // is larger than the closure's sampled one, that sample missed it (Newton
+  // drawn back along a thin branch), and its figures say nothing.
+  const FiniteMobility::Figures own{closure.dof, closure.t, closure.r};
+  const bool sample_missed = mode.decided && mode.dof > closure.dof;
+  if (!sample_missed && own != FiniteMobility::Figures{mode.dof, mode.t, mode.r}) {
+    mode.without_relations = own;
+  }
+  mode.keeps_relations = !mode.decided || mode.dof > 0;
+  mode.leaves_mode = mode.decided && mode.dof > 0;
+  mode.detail = mode.decided ? closure.detail : closure.detail + "; " + mode.detail;
+  return mode;
 }
 
-namespace {
-
-FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first,
-                       const FiniteOptions& options) {
+// The closure's own finite result: the shortcuts where they decide, else the
+// local dimension test.
+FiniteMobility AnalyseClosure(const LoopKinematics& kinematics, const FirstOrder& first,
+                              const FiniteOptions& options) {
   FiniteMobility out;
   SetInstantaneous(first, out);
   if (!first.clear || !first.platform_clear) {
@@ -514,17 +525,35 @@ FiniteMobility Analyse(const LoopKinematics& kinematics, const FirstOrder& first
   }
   LocalDimensionTest test(kinematics, first, options);
   FiniteMobility finite = test.Run();
-  // At a regular q0 the configuration space is smooth: one motion, no mode
-  // to follow.
-  if (finite.decided && finite.mobility_class != MobilityClass::kRegular) {
-    FollowOperationMode(kinematics, first, options, finite);
-  }
   SetInstantaneous(first, finite);
   if (!finite.decided) AsInstantaneous(first, finite);
   return finite;
 }
 
+// Pure is a property of the motion's figures too (CanBeSubgroup): a
+// subalgebra test passed on figures that no subgroup has is a rank decision
+// gone wrong, never a subgroup.
+FiniteMobility Finished(FiniteMobility out) {
+  out.pure = out.pure && CanBeSubgroup(out.t, out.r);
+  return out;
+}
+
 }  // namespace
+
+bool CanBeSubgroup(int t, int r) {
+  return r == 0 || r == 1 || (r == 3 && (t == 0 || t == 3));
+}
+
+FiniteMobility AnalyseFiniteMobility(const Mechanism& mechanism,
+                                     const Realisation& realisation,
+                                     const FiniteOptions& options) {
+  const LoopKinematics kinematics(mechanism, realisation);
+  const FirstOrder first = FirstOrderAt(kinematics.home(), kinematics.total());
+  bool sampled = false;
+  return Finished(
+      KeepDeclaredRelations(kinematics, options, AnalyseClosure(kinematics, first, options),
+                            sampled));
+}
 
 FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
                                    const Realisation& realisation,
@@ -535,34 +564,39 @@ FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
                                    const BasisMatrix& platform,
                                    const FiniteOptions& options) {
   FiniteMobility out;
-  if (dof > 0 && overconstraints > 0) {
+  bool sampled = false;
+  if (dof > 0) {
     const LoopKinematics kinematics(mechanism, realisation);
-    out = Analyse(kinematics,
-                  FirstOrderKnown(kinematics.home(), kinematics.total(), dof, platform, t, r),
-                  options);
-    if (out.mobility_class == MobilityClass::kRegular && out.decided) {
+    if (overconstraints > 0) {
+      out = AnalyseClosure(
+          kinematics,
+          FirstOrderKnown(kinematics.home(), kinematics.total(), dof, platform, t, r), options);
+      // The closure's regular figures are the POC engine's.
+      if (out.mobility_class == MobilityClass::kRegular && out.decided) {
+        out.dof = dof;
+        out.t = t;
+        out.r = r;
+        out.internal_dof = dof - (t + r);
+      }
+    } else {
+      out.dof = dof;
+      out.t = t;
+      out.r = r;
+      out.internal_dof = dof - (t + r);
+      CheckRegularMotion(kinematics, platform, nullptr, options, out);
+    }
+    if (!out.decided) {
       out.dof = dof;
       out.t = t;
       out.r = r;
       out.internal_dof = dof - (t + r);
     }
-  } else if (dof > 0) {
-    out.dof = dof;
-    out.t = t;
-    out.r = r;
-    out.internal_dof = dof - (t + r);
-    CheckRegularMotion(LoopKinematics(mechanism, realisation), platform, nullptr, options, out);
+    out.instantaneous_dof = dof;
+    out.instantaneous_t = t;
+    out.instantaneous_r = r;
+    out = KeepDeclaredRelations(kinematics, options, std::move(out), sampled);
   }
-  if (!out.decided) {
-    out.dof = dof;
-    out.t = t;
-    out.r = r;
-    out.internal_dof = dof - (t + r);
-  }
-  out.instantaneous_dof = dof;
-  out.instantaneous_t = t;
-  out.instantaneous_r = r;
-  return out;
+  return Finished(std::move(out));
 }
 
 }  // namespace pocsynth::engine

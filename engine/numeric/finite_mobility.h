@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "engine/model/mechanism.h"
@@ -77,7 +78,8 @@ struct FiniteMobility {
   int t = 0;
   int r = 0;
   /// First order: the closure-Jacobian kernel at q0 and the platform twists
-  /// over it.
+  /// over it (the POC equations' figures; never below the finite ones, which
+  /// follow the declared relations too).
   int instantaneous_dof = 0;
   int instantaneous_t = 0;
   int instantaneous_r = 0;
@@ -89,25 +91,53 @@ struct FiniteMobility {
   /// G(u), a Schoenflies X(u), ...). False for a rigid mechanism, and where
   /// the motion is shaky (its twist space is then known to O(radius) only).
   bool pure = false;
+  /// Of the motion the figures follow: against the first order of the
+  /// closure, or, where the result follows the declared relations
+  /// (leaves_mode, or a motion the closure's sample missed), against the
+  /// first order of the closure with the relation equations.
   MobilityClass mobility_class = MobilityClass::kRegular;
   FiniteMethod method = FiniteMethod::kFullRank;
-  /// False when a sampled motion of the local dimension test broke a
-  /// declared relation of the closure and no operation mode keeps them
-  /// (`detail` names the relation): the figures are the mechanism's motion,
-  /// not of the topology its relations describe.
+  /// The figures are the declared topology's (design.md section 7): the
+  /// motion of the loop closure together with the equations of every declared
+  /// relation (RelationResiduals). Where the closure alone moves otherwise
+  /// (its motion breaks a declared relation), these say how:
+  ///
+  /// False when no motion keeps the declared relations while the closure
+  /// alone moves: the declared topology is rigid (dof 0), not a type.
   bool keeps_relations = true;
-  /// True when the reference configuration also lies on a motion that breaks
-  /// the declared relations while the result follows the one that keeps them
-  /// (an operation mode of its own: at its generic configurations the loop
-  /// closure allows no other motion). The mechanism can leave that mode here;
-  /// `detail` names a relation the other motion breaks.
+  /// True when the closure alone also moves along a motion that breaks a
+  /// declared relation, while the declared topology moves (the mechanism can
+  /// leave the motion its relations describe here). `detail` names a relation
+  /// that other motion breaks.
   bool leaves_mode = false;
+  /// The closure's own finite motion where it differs from the declared
+  /// topology's (dof, t or r); unset when they are equal.
+  struct Figures {
+    int dof = 0;
+    int t = 0;
+    int r = 0;
+    friend bool operator==(const Figures&, const Figures&) = default;
+  };
+  std::optional<Figures> without_relations;
+  /// The figures were sampled on the closure with the relation equations
+  /// (leaves_mode, a declared topology that no motion keeps, or a motion of
+  /// the relations that the closure's own sample missed), not on the closure
+  /// alone: its first order at q0 is not their motion's.
+  bool follows_relations = false;
   /// False when the test could not decide (a projection failed, or a
   /// singular value sat between the tangent and normal scales); the figures
   /// are then the instantaneous ones and `detail` says why.
   bool decided = true;
   std::string detail;
 };
+
+/// Whether a platform motion of t translations and r rotations can be a
+/// displacement subgroup (Hervé's list: E, T(1..3), R, H, C, G, Y, X, S,
+/// SE(3)). A subgroup's rotations form a subgroup of SO(3), of dimension 0, 1
+/// or 3, and with all of SO(3) its translations are invariant under every
+/// rotation, none or all three: 2R, 1T2R, 2T2R, 3T2R, 1T3R and 2T3R are never
+/// pure.
+bool CanBeSubgroup(int t, int r);
 
 /// The finite mobility of `mechanism` at the reference configuration of
 /// `realisation` (q = 0). Deterministic for given options; concurrent calls

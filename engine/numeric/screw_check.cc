@@ -370,9 +370,11 @@ NumericResult CheckRealisation(const Mechanism& mechanism, const Realisation& re
     result.full_cycle = true;  // no motion to follow
     return result;
   }
-  if (result.finite.mobility_class != MobilityClass::kRegular) {
-    // The kernel directions at q0 are not the motion's: the local dimension
-    // test's samples followed it instead.
+  if (result.finite.mobility_class != MobilityClass::kRegular ||
+      result.finite.follows_relations) {
+    // The closure's kernel directions at q0 are not the motion's (a shaky or
+    // singular q0, or a closure that also moves breaking a declared
+    // relation): the local dimension test's samples followed it instead.
     result.full_cycle = result.finite.keeps_relations;
     if (!result.full_cycle) result.detail = result.finite.detail;
     return result;

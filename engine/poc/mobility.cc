@@ -89,12 +89,12 @@ PocResult AnalyzePoc(const Mechanism& mechanism, const Realisation& geometry,
     result.mobility.t = result.mobility.instantaneous_t = result.t;
     result.mobility.r = result.mobility.instantaneous_r = result.r;
   }
-  const bool regular = result.mobility.mobility_class == MobilityClass::kRegular;
+  const bool first_order = FiniteIsFirstOrder(result.mobility);
   result.dof = result.mobility.dof;
   result.t = result.mobility.t;
   result.r = result.mobility.r;
   result.label = MotionLabel(result.t, result.r);
-  if (name_directions && regular && result.t + result.r > 0) {
+  if (name_directions && first_order && result.t + result.r > 0) {
     result.translations = NameDirections(translations, mechanism, directions, geometry);
     result.rotations = NameDirections(rotations, mechanism, directions, geometry);
   }

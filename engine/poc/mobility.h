@@ -44,9 +44,19 @@ struct PocResult {
   /// Finite mobility on the rules' realisation; its instantaneous_* figures
   /// are eq. (5) and the intersection of the legs' POC sets (first order),
   /// as are `loops` and `overconstraints`. The directions above are named
-  /// only where the two agree (a regular configuration).
+  /// only where the two agree (FiniteIsFirstOrder).
   FiniteMobility mobility;
 };
+
+/// Whether the finite motion is the first-order one (regular, with the
+/// first order's figures): only then do the POC rules' directions name it. A
+/// result that follows the declared relations where the closure moves
+/// otherwise has other directions.
+inline bool FiniteIsFirstOrder(const FiniteMobility& m) {
+  return m.mobility_class == MobilityClass::kRegular && !m.follows_relations &&
+         m.dof == m.instantaneous_dof &&
+         m.t == m.instantaneous_t && m.r == m.instantaneous_r;
+}
 
 /// Seed of the generic direction realisation used by the rules.
 inline constexpr std::uint64_t kDefaultPocSeed = 0x5eed;

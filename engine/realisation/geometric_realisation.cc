@@ -314,7 +314,8 @@ std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>
   return broken;
 }
 
-std::string FindUnimpliedRelation(const Closure& closure, const Realisation& realisation) {
+std::optional<UnimpliedRelation> FindUnimplied(const Closure& closure,
+                                               const Realisation& realisation) {
   const int n = closure.size();
   const auto& axes = realisation.axes;
   auto name = [&closure](int j) { return closure.name(j); };
@@ -330,24 +331,28 @@ std::string FindUnimpliedRelation(const Closure& closure, const Realisation& rea
       const Eigen::Vector3d& u = axes[a].direction;
       const Eigen::Vector3d& v = axes[b].direction;
       if (!parallel && u.cross(v).norm() < kGenericAngleTolerance) {
-        return fmt::format("{} and {} are parallel", name(a), name(b));
+        return UnimpliedRelation{a, b, -1, Relation::kParallel,
+                                 fmt::format("{} and {} are parallel", name(a), name(b))};
       }
       if (!parallel && !closure.Perpendicular(a, b) && std::abs(u.dot(v)) < kGenericAngleTolerance) {
-        return fmt::format("{} and {} are perpendicular", name(a), name(b));
+        return UnimpliedRelation{a, b, -1, Relation::kPerpendicular,
+                                 fmt::format("{} and {} are perpendicular", name(a), name(b))};
       }
       if (closure.type(a) != JointType::kRevolute || closure.type(b) != JointType::kRevolute) {
         continue;
       }
       if (parallel) {
         if (!closure.Coaxial(a, b) && LineDistance(axes[a], axes[b]) < kGenericDistance) {
-          return fmt::format("{} and {} are coaxial", name(a), name(b));
+          return UnimpliedRelation{a, b, -1, Relation::kCoaxial,
+                                   fmt::format("{} and {} are coaxial", name(a), name(b))};
         }
         continue;
       }
       const bool common_point = closure.CommonPoint(a, b);
       if (!common_point && !closure.Coplanar(a, b)) {
         if (LineDistance(axes[a], axes[b]) < kGenericDistance) {
-          return fmt::format("{} and {} intersect", name(a), name(b));
+          return UnimpliedRelation{a, b, -1, Relation::kCommonPoint,
+                                   fmt::format("{} and {} intersect", name(a), name(b))};
         }
         continue;
       }
@@ -363,12 +368,19 @@ std::string FindUnimpliedRelation(const Closure& closure, const Realisation& rea
       if (closure.CommonPoint(meeting.a, meeting.b) && closure.CommonPoint(meeting.a, c)) continue;
       if (closure.Coaxial(meeting.a, c) || closure.Coaxial(meeting.b, c)) continue;
       if (PointLineDistance(meeting.point, axes[c]) < kGenericDistance) {
-        return fmt::format("{} passes through the point where {} and {} meet", name(c),
-                           name(meeting.a), name(meeting.b));
+        return UnimpliedRelation{
+            meeting.a, meeting.b, c, Relation::kCommonPoint,
+            fmt::format("{} passes through the point where {} and {} meet", name(c),
+                        name(meeting.a), name(meeting.b))};
       }
     }
   }
-  return {};
+  return std::nullopt;
+}
+
+std::string FindUnimpliedRelation(const Closure& closure, const Realisation& realisation) {
+  const std::optional<UnimpliedRelation> found = FindUnimplied(closure, realisation);
+  return found ? found->text : std::string();
 }
 
 Realisation Transformed(const Realisation& realisation, const Eigen::Isometry3d& motion) {
@@ -476,7 +488,7 @@ std::optional<Realisation> TryRealiseGeometry(const Mechanism& mechanism, std::u
     violation = FindViolatedRelation(closure, realisation.axes, kRealisationTolerance);
     if (!violation.empty()) continue;
     const std::string unimplied = FindUnimpliedRelation(closure, realisation);
-    if (unimplied.empty()) return realisation;
+    if (unimplied.empty()) return realisation;  // generic
     any_valid = true;
     last_valid = std::move(realisation);
     last_valid.generic = false;

@@ -88,8 +88,23 @@ std::string FindViolatedRelation(const Closure& closure, const std::vector<Axis>
 /// meeting point when they intersect).
 Eigen::Vector3d MeetingPoint(const Axis& a, const Axis& b);
 
-/// The first relation between two axes that holds in `realisation` although
-/// the closure does not imply it (see RealiseGeometry); empty when none.
+/// A relation that holds in a realisation although the closure does not
+/// imply it: `relation` between joints a and b, and where a third axis c
+/// passes through the point where a and b meet, common point between a and c
+/// too (c >= 0). `text` says it: "L1.J2 and L2.J2 are parallel".
+struct UnimpliedRelation {
+  int a = 0;
+  int b = 0;
+  int c = -1;
+  Relation relation = Relation::kArbitrary;
+  std::string text;
+};
+
+/// The first relation between axes that holds in `realisation` although the
+/// closure does not imply it (see RealiseGeometry); nullopt when none.
+std::optional<UnimpliedRelation> FindUnimplied(const Closure& closure,
+                                               const Realisation& realisation);
+/// Its text; empty when none.
 std::string FindUnimpliedRelation(const Closure& closure, const Realisation& realisation);
 
 /// The realisation moved by a rigid transform of the base frame.

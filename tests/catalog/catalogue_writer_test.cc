@@ -242,10 +242,10 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   { CatalogueWriter writer(newer, Options()); }
   {
     Database db(newer);
-    db.Execute("UPDATE meta SET value = 6 WHERE key = 'schema_version'");
+    db.Execute("UPDATE meta SET value = 7 WHERE key = 'schema_version'");
   }
   EXPECT_NE(ErrorMessage([&] { CatalogueWriter writer(newer, Options(true)); })
-                .find("has catalogue schema version 6; this program reads version 5"),
+                .find("has catalogue schema version 7; this program reads version 6"),
             std::string::npos);
 
   // Version 1 stored first-order mobility: refused with the way to rebuild.
@@ -258,7 +258,7 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   const std::string message =
       ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
   EXPECT_NE(message.find("has catalogue schema version 1 (first-order mobility); this program "
-                         "reads version 5: rebuild it with `pocsynth enumerate"),
+                         "reads version 6: rebuild it with `pocsynth enumerate"),
             std::string::npos)
       << message;
   EXPECT_NE(message.find("runs.parameters"), std::string::npos) << message;
@@ -269,7 +269,8 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   const std::pair<int, const char*> older_versions[] = {
       {2, "no actuation schemes"},
       {3, "no operation modes of the declared relations"},
-      {4, "no stored degenerate geometry, which the listing needs"}};
+      {4, "no stored degenerate geometry, which the listing needs"},
+      {5, "motions that break the declared relations stored as the answer"}};
   for (const auto& [version, what] : older_versions) {
     {
       Database db(older);
@@ -278,7 +279,7 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
     const std::string refused =
         ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
     EXPECT_NE(refused.find(fmt::format("has catalogue schema version {} ({}); this program reads "
-                                       "version 5: rebuild it with `pocsynth enumerate",
+                                       "version 6: rebuild it with `pocsynth enumerate",
                                        version, what)),
               std::string::npos)
         << refused;

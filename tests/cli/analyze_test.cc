@@ -62,9 +62,18 @@ TEST(AnalyzeCommand, LegFormEqualsFileForm) {
 }
 
 TEST(AnalyzeCommand, MatrixLegOnTheCommandLine) {
+  // The seed paper's Table 1(a) U-P leg. Its R1 _|_ P3 holds while R2 does
+  // not turn (P3 . R1 = sin q2): the declared topology turns about R1 and
+  // slides along P3 (2 DOF, by hand); the closure alone has all 3 joints.
   const auto json = AnalyzeJson("--leg " + ShellQuote("[[8,2,2],[2,8,2],[2,2,9]]"));
-  EXPECT_EQ(json["dof"], 3);
+  EXPECT_EQ(json["dof"], 2);
+  EXPECT_EQ(json["mobility"]["without_relations"]["dof"], 3);
+  EXPECT_EQ(json["mobility"]["without_relations"]["label"], "1T2R");
   EXPECT_EQ(json["legs"][0]["poc"]["matrix"], nlohmann::json::parse("[[0,0,1],[1,1,0]]"));
+  // Without the relation it is the Tricept's U-P leg, all three joints free.
+  const auto free = AnalyzeJson("--leg " + ShellQuote("[[8,2,0],[2,8,2],[0,2,9]]"));
+  EXPECT_EQ(free["dof"], 3);
+  EXPECT_FALSE(free["mobility"].contains("without_relations"));
 }
 
 TEST(AnalyzeCommand, HumanReportNamesDofPocLegsLoopsAndOverconstraints) {
@@ -81,7 +90,7 @@ TEST(AnalyzeCommand, HumanReportNamesDofPocLegsLoopsAndOverconstraints) {
 }
 
 TEST(AnalyzeCommand, SingleLegIsAccepted) {
-  const auto json = AnalyzeJson("--leg " + ShellQuote("P_|_R||R_|_R||R; 1||4"));
+  const auto json = AnalyzeJson("--leg " + ShellQuote("P_|_R||R_|_R||R"));
   EXPECT_EQ(json["dof"], 5);
   EXPECT_EQ(json["poc"]["label"], "3T2R");
   EXPECT_TRUE(json["loops"].empty());

@@ -36,7 +36,10 @@ TEST(ProgramHabits, EveryHelpShowsDefaultsAndAnExample) {
   EXPECT_NE(enumerate.find("catalogue.db"), std::string::npos) << enumerate;  // --db default
   EXPECT_NE(enumerate.find("mobile"), std::string::npos) << enumerate;        // --verify default
   const auto query = RunPocsynth("query --help").out;
-  EXPECT_NE(query.find("default: the listed rows: mobile, decided, regular"), std::string::npos) << query;
+  EXPECT_NE(query.find("default: the listed rows: their declared relations kept by a motion, "
+                       "mobile, decided, regular"),
+            std::string::npos)
+      << query;
 }
 
 TEST(ProgramHabits, EnumerateOnDefaultLimitsSaysWhatItRuns) {

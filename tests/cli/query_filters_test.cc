@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <functional>
 #include <tuple>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <set>
@@ -478,31 +480,46 @@ TEST_F(QueryFiltersTest, QueryAndAnalyzeUseTheSameVerdictWords) {
     ++checked[verdict];
   }
   EXPECT_EQ(checked["engines agree"], 2);
-  EXPECT_EQ(checked["engines not compared"], 2);  // no generic geometry
-  // query's own text: no DISAGREE where the engines were not compared. Two
-  // rows of this catalogue are a known disagreement, listed here so that any
-  // other fails. Their local dimension test depends on the realisation: of
-  // 12 realisations, 10 find 3 DOF (singular, 3T nearby, the motion does not
-  // keep the relations), one 4 (regular, 1T and 3 internal) and one a single
-  // tangent direction (then the 1T mode of the relations). The POC route's
-  // realisation gives the 4, the numeric route's the 1.
+  EXPECT_EQ(checked["engines not compared"], 2);  // a finite mobility undecided
+  // query's own text: every row of this catalogue is the motion of its
+  // declared topology on both routes, and no row disagrees (the rows whose
+  // local dimension test depended on the realisation moved with their
+  // relations kept); the rows not compared say why, in analyze's words.
   const auto plain = RunPocsynth("query --all --db " + ShellQuote(Db()));
   ASSERT_EQ(plain.status, 0);
-  const std::set<std::string> known = {
-      "3-R#P#R_|_P; 1||3, base coplanar, platform parallel",
-      "3-P_|_R#P#R; 2||4, base parallel, platform coplanar"};
-  std::istringstream lines(plain.out);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.find("DISAGREE") == std::string::npos) continue;
-    bool listed = false;
-    for (const std::string& notation : known) {
-      listed = listed || line.find("  " + notation + "  ") != std::string::npos;
-    }
-    EXPECT_TRUE(listed) << line;
-    EXPECT_NE(line.find("numeric DOF 1 1T"), std::string::npos) << line;
-  }
-  EXPECT_NE(plain.out.find("engines not compared: the relations do not fix a generic geometry"),
+  EXPECT_EQ(plain.out.find("DISAGREE"), std::string::npos);
+  EXPECT_NE(plain.out.find("engines not compared: a finite mobility is undecided"),
             std::string::npos);
+}
+
+// One listing: `report` takes query's filters and shows exactly its rows, in
+// its order, for the same arguments (the page's header is that query).
+TEST_F(QueryFiltersTest, ReportListsExactlyTheRowsOfQuery) {
+  const std::string out = (*dir_ / "report.html").string();
+  for (const std::string args :
+       {"--poc 3T --legs 3 --limit 6", "--poc 2T1R --legs 3 --actuated base --limit 5",
+        "--poc 3T1R --max-prismatic 2 --max-overconstraints 6 --limit 4",
+        "--dof 1 --base parallel --limit 5", "--poc 1T --all --pure --limit 5"}) {
+    SCOPED_TRACE(args);
+    std::vector<std::int64_t> listed;
+    for (const auto& row : Query(args)) listed.push_back(row["id"].get<std::int64_t>());
+    ASSERT_FALSE(listed.empty());
+    const auto report = RunPocsynth("report --db " + ShellQuote(Db()) + " " + args + " -o " +
+                                    ShellQuote(out));
+    ASSERT_EQ(report.status, 0) << report.err;
+    std::ifstream in(out);
+    const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<std::int64_t> shown;
+    for (std::size_t at = html.find("#"); at != std::string::npos; at = html.find("#", at + 1)) {
+      std::size_t end = at + 1;
+      while (end < html.size() && std::isdigit(static_cast<unsigned char>(html[end]))) ++end;
+      if (end > at + 1 && html.compare(end, 2, "  ") == 0) {
+        shown.push_back(std::stoll(html.substr(at + 1, end - at - 1)));
+      }
+    }
+    EXPECT_EQ(shown, listed);
+    EXPECT_NE(html.find("pocsynth query --db"), std::string::npos);
+  }
 }
 
 TEST_F(QueryFiltersTest, BadFilterValuesAreOneLineErrors) {

@@ -20,6 +20,7 @@
 
 #include "engine/error.h"
 #include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_notation.h"
 #include "engine/notation/chain_notation.h"
 #include "engine/notation/mechanism_json.h"
 #include "engine/numeric/loop_kinematics.h"
@@ -230,22 +231,21 @@ TEST(Actuation, RigidHasNothingToDriveAndNonRegularIsNotDecided) {
   EXPECT_EQ(shaky.poc.dof, 0);
   EXPECT_TRUE(shaky.actuation.decided());
   EXPECT_EQ(shaky.actuation.Schemes(10).count, 0);
-  // Mobile and not regular (rows of tests/data/v1_not_full_cycle_rows.json):
-  // the first-order motion is not the mechanism's, so no verdict.
-  std::ifstream in(std::string(POCSYNTH_TEST_DATA_DIR) + "/v1_not_full_cycle_rows.json");
-  const auto doc = nlohmann::json::parse(in);
+  // Mobile and not regular (shaky rows of the 4-joint catalogue, whose
+  // relations their motion keeps): the first-order motion is not the
+  // mechanism's, so no verdict.
   int mobile_not_regular = 0;
-  for (const auto& row : doc["rows"]) {
-    const Analysed a(SpecFromTexts(row["legs"].get<std::vector<std::string>>(), row["base"],
-                                   row["platform"]));
+  for (const char* notation : {"3-R-R-P-P; 1_|_4; 2_|_4, base parallel, platform parallel",
+                               "3-R||R_|_R_|_P; 1_|_4, platform parallel"}) {
+    const Analysed a(ParseMechanismNotation(notation));
     if (a.poc.dof == 0 || a.poc.mobility.mobility_class == MobilityClass::kRegular) continue;
     ++mobile_not_regular;
-    EXPECT_FALSE(a.actuation.decided()) << row["notation"];
+    EXPECT_FALSE(a.actuation.decided()) << notation;
     EXPECT_NE(a.actuation.reason().find(MobilityClassName(a.poc.mobility.mobility_class)),
               std::string::npos);
     EXPECT_FALSE(a.actuation.Schemes(10).decided);
   }
-  EXPECT_GT(mobile_not_regular, 0);
+  EXPECT_EQ(mobile_not_regular, 2);
 }
 
 TEST(Actuation, BadDrivenJointsAreRefusedWithWhereAndWhat) {

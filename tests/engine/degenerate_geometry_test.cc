@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/model/mechanism.h"
+#include "engine/notation/mechanism_json.h"
 #include "engine/notation/mechanism_notation.h"
 
 namespace pocsynth::engine {
@@ -46,12 +47,20 @@ TEST(DegenerateGeometry, TheRofThreeRPPPNeverMoves) {
   EXPECT_TRUE(Joints(found, DegeneracyKind::kPrismaticLeg).empty());
 }
 
-TEST(DegenerateGeometry, SCentresOfDifferentLegsAtOnePoint) {
-  const auto found = Find("3-R-R*R*R, platform concurrent");
-  EXPECT_EQ(Joints(found, DegeneracyKind::kCoincidentCentres),
-            (std::vector<std::string>{"L1.J2", "L2.J2", "L3.J2"}));
+TEST(DegenerateGeometry, StatedCoincidencesAreTopology) {
+  // The concurrent platform states that the last joints meet, and with them
+  // the S centres: a designed coincidence, not degenerate geometry.
+  EXPECT_TRUE(
+      Joints(Find("3-R-R*R*R, platform concurrent"), DegeneracyKind::kCoincidentCentres).empty());
   // A general platform keeps the centres apart.
   EXPECT_TRUE(Joints(Find("3-R-R*R*R"), DegeneracyKind::kCoincidentCentres).empty());
+  // The Exechon's base matrix makes its two U axes coaxial: stated, so
+  // nothing is flagged, while the same axes made coaxial by relations that
+  // do not say so are (R||R||R, base parallel, platform concurrent, above).
+  const auto exechon = FindDegenerateGeometry(Mechanism(
+      SpecFromTexts({"R_|_R_|_P_|_R; 2||4", "R_|_R_|_P_|_R; 2||4", "S-P_|_R"},
+                    "[[8,3,0],[3,8,0],[0,0,8]]", "[[8,1,0],[1,8,0],[0,0,8]]")));
+  EXPECT_FALSE(exechon.any()) << exechon.found.front().text;
 }
 
 TEST(DegenerateGeometry, LegsOfOnlyPrismaticJoints) {
@@ -65,7 +74,7 @@ TEST(DegenerateGeometry, LiteratureMechanismsAreFree) {
        {"3-R||R||R, base parallel, platform parallel",  // planar 3-RRR
         "3-R*R*R, base concurrent, platform concurrent",  // spherical 3-RRR: legs, not centres
         "3-R||R||R||P, base coplanar, platform coplanar",  // 3-RRC
-        "U-P-S x3 + R_|_R_|_P; 1_|_3",                      // Tricept
+        "U-P-S x3 + R_|_R_|_P",                             // Tricept
         "6-U-P-S",                                          // Gough-Stewart
         "3-R_|_P-S, base coplanar",                         // 3-RPS
         "3-R_|_R-P-R_|_R; 1||5; 2||4, base coplanar, platform coplanar"}) {  // Tsai 3-UPU

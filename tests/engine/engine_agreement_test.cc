@@ -87,7 +87,7 @@ std::vector<Sample> RandomMechanisms(int count, std::uint64_t seed) {
 
 TEST(EngineAgreement, PocAndNumericAgreeOnRandomMechanisms) {
   const auto samples = RandomMechanisms(kMechanisms, 20261212);
-  int agree = 0, compared = 0, undecided = 0, no_geometry = 0, mode_left = 0;
+  int agree = 0, compared = 0, undecided = 0, no_geometry = 0, finite_undecided = 0;
   std::map<std::string, int> by_label;
   std::map<std::string, int> by_class;  // "POC route class/numeric route class"
   std::vector<std::string> disagreements;
@@ -109,11 +109,10 @@ TEST(EngineAgreement, PocAndNumericAgreeOnRandomMechanisms) {
     ++by_class[fmt::format("{}/{}", MobilityClassName(poc.mobility.mobility_class),
                            MobilityClassName(numeric.finite.mobility_class))];
     if (!EnginesComparable(poc, numeric)) {
-      // A sampled finite motion broke a declared relation: it is not the
-      // motion of the declared topology, and the routes may sample others.
-      EXPECT_TRUE(!KeepsRelations(poc.mobility) || !KeepsRelations(numeric.finite))
-          << sample.text;
-      ++mode_left;
+      // Both are the declared topology's motion: only an undecided finite
+      // analysis leaves them uncompared.
+      EXPECT_TRUE(!poc.mobility.decided || !numeric.finite.decided) << sample.text;
+      ++finite_undecided;
       continue;
     }
     ++compared;
@@ -135,9 +134,9 @@ TEST(EngineAgreement, PocAndNumericAgreeOnRandomMechanisms) {
               labels.c_str());
   std::string classes;
   for (const auto& [name, n] : by_class) classes += fmt::format(" {}:{}", name, n);
-  std::printf("finite mobility classes (POC/numeric):%s; %d not compared (a sampled motion broke "
-              "a declared relation)\n",
-              classes.c_str(), mode_left);
+  std::printf("finite mobility classes (POC/numeric):%s; %d not compared (a finite mobility "
+              "undecided)\n",
+              classes.c_str(), finite_undecided);
   for (const auto& d : disagreements) std::printf("  disagreement: %s\n", d.c_str());
   EXPECT_TRUE(disagreements.empty());
   EXPECT_GE(compared, kMechanisms * 9 / 10);
@@ -168,7 +167,7 @@ TEST(EngineAgreement, InvariantUnderLegOrderSeedAndBaseFrame) {
     options.random_base_frame = true;
     const NumericResult moved = CheckNumerically(m, options);
     ASSERT_EQ(moved.status, NumericStatus::kOk) << sample.text;
-    if (!EnginesComparable(poc, moved)) continue;  // a motion left the declared relations
+    if (!EnginesComparable(poc, moved)) continue;  // a finite mobility undecided
     EXPECT_EQ(moved.dof, poc.dof) << sample.text;
     EXPECT_EQ(moved.label, poc.label) << sample.text;
   }

@@ -30,7 +30,7 @@ TEST(Examples, EveryReferenceMechanismIsAnExampleWithItsPublishedMobility) {
   const auto published = Load(kExamples + "/published.json");
   std::map<std::string, nlohmann::json> by_name;
   for (const auto& entry : published) by_name[entry["name"]] = entry;
-  ASSERT_EQ(references.size(), 27u);
+  ASSERT_EQ(references.size(), 28u);
   EXPECT_EQ(published.size(), references.size());
   for (const auto& reference : references) {
     const std::string name = reference["name"];

@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/model/mechanism.h"
@@ -114,7 +116,7 @@ const Case kCases[] = {
      true,
      "C. Gosselin, J. Angeles (1988): planar motion, the subgroup G(u)"},
     {"Tricept",
-     {"U-P-S", "U-P-S", "U-P-S", "R_|_R_|_P; 1_|_3"},
+     {"U-P-S", "U-P-S", "U-P-S", "R_|_R_|_P"},
      "general",
      "general",
      3,
@@ -307,29 +309,56 @@ TEST(FiniteMobility, BothRoutesFollowTheOperationModeOfTheDeclaredRelations) {
   EXPECT_TRUE(EnginesAgree(poc, numeric));
 }
 
-TEST(FiniteMobility, WithoutAnOperationModeTheMechanismsMotionStands) {
+TEST(FiniteMobility, ADeclaredTopologyThatNoMotionKeepsIsRigidAndSaysSo) {
   // R4 and R5 of every leg lie in the platform plane (one coplanar class: R5
   // by the preset, R4 by R4#R5), and a leg's R4 turns out of that plane when
-  // its R5 turns. The configurations that keep the relations are no motion of
-  // their own, so the figures stay the mechanism's (3 DOF, shaky, as the
-  // sampled motion without the relation equations gives) and say so.
+  // its R5 turns. Keeping the plane locks every R5: 12 joints left against
+  // two loops of 6 equations, no motion (by the count; both routes agree).
+  // The closure alone moves (3 DOF, 3R): stated apart, and the row is no type.
   const Mechanism m(SpecFromTexts(Copies("R*R_|_P||R#R; 1*4; 1_|_5", 3), "concurrent",
                                   "coplanar"));
   const PocResult poc = AnalyzePoc(m);
   const NumericResult numeric = CheckNumerically(m);
   for (const FiniteMobility* mobility : {&poc.mobility, &numeric.finite}) {
     EXPECT_TRUE(mobility->decided) << mobility->detail;
+    EXPECT_EQ(mobility->dof, 0);
     EXPECT_FALSE(mobility->keeps_relations);
     EXPECT_FALSE(mobility->leaves_mode);
+    ASSERT_TRUE(mobility->without_relations.has_value());
+    EXPECT_EQ(mobility->without_relations->dof, 3);
     EXPECT_NE(mobility->detail.find("do not lie in one plane"), std::string::npos)
         << mobility->detail;
   }
-  EXPECT_EQ(poc.dof, 3);
-  EXPECT_EQ(numeric.dof, 3);
-  EXPECT_FALSE(EnginesComparable(poc, numeric));
-  // A regular configuration has nothing to leave (3-RPS).
+  EXPECT_TRUE(EnginesAgree(poc, numeric));
+  // A regular configuration whose motion keeps its relations has nothing to
+  // leave and no other motion (3-RPS).
   const Mechanism rps(SpecFromTexts(Copies("R_|_P-S", 3), "coplanar", "general"));
-  EXPECT_FALSE(AnalyzePoc(rps).mobility.leaves_mode);
+  const PocResult rps_poc = AnalyzePoc(rps);
+  EXPECT_FALSE(rps_poc.mobility.leaves_mode);
+  EXPECT_FALSE(rps_poc.mobility.without_relations.has_value());
+}
+
+// Pure only where a displacement subgroup has the figures (Hervé's list): a
+// subgroup's rotations are a subgroup of SO(3) (dimension 0, 1 or 3), and
+// with all of SO(3) its translations are none or all three.
+TEST(FiniteMobility, PureOnlyForTheFiguresOfADisplacementSubgroup) {
+  const std::set<std::pair<int, int>> subgroups = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {0, 1},
+                                                   {1, 1}, {2, 1}, {3, 1}, {0, 3}, {3, 3}};
+  for (int t = 0; t <= 3; ++t) {
+    for (int r = 0; r <= 3; ++r) {
+      EXPECT_EQ(CanBeSubgroup(t, r), subgroups.count({t, r}) == 1) << t << "T" << r << "R";
+    }
+  }
+  // The row that printed a pure 1T2R (a closure's first-order 1T2R with the
+  // pure flag of the motion that keeps its relations): its declared topology
+  // turns about one axis, 1R, a subgroup.
+  const Mechanism m(SpecFromTexts(Copies("R_|_P_|_R*R#R; 1||5", 3), "parallel", "concurrent"));
+  const PocResult poc = AnalyzePoc(m);
+  EXPECT_EQ(poc.label, "1R");
+  EXPECT_TRUE(poc.mobility.pure);
+  ASSERT_TRUE(poc.mobility.without_relations.has_value());
+  EXPECT_EQ(poc.mobility.without_relations->t, 1);
+  EXPECT_EQ(poc.mobility.without_relations->r, 2);
 }
 
 TEST(FiniteMotion, PathsFollowTheMotionAndKeepTheClosure) {

@@ -79,7 +79,30 @@ TEST(CaseStudy, TriceptFromThePapersMatrices) {
   const std::string base = "[[8,0,0,0],[0,8,0,0],[0,0,8,0],[0,0,0,8]]";
   const std::string platform = "[[8,0,0,0],[0,8,0,0],[0,0,8,0],[0,0,0,9]]";
   const Mechanism m(FromChains({ups, ups, ups, up}, base, platform));
-  ExpectTricept(AnalyzePoc(m));
+  const PocResult poc = AnalyzePoc(m);
+  // The matrices also declare perpendiculars between non-neighbours that
+  // hold at the drawn configuration only (README, paper discrepancies): the
+  // UP leg's P3 _|_ R1, which turning R2 breaks (P3 . R1 = sin q2), and each
+  // S's R4 _|_ R6, which turning R5 breaks. Kept as topology (design.md
+  // section 7) they lock R2 and every R5: the UP leg turns about R1 and slides
+  // along P3 (1T1R), each UPS leg keeps five joints and one constraint, and
+  // three constraints on that 2-dimensional motion leave none: rigid. The
+  // published 1T2R, DOF 3 is the motion without them.
+  EXPECT_EQ(poc.dof, 0);
+  EXPECT_FALSE(poc.mobility.keeps_relations);
+  ASSERT_TRUE(poc.mobility.without_relations.has_value());
+  EXPECT_EQ(poc.mobility.without_relations->dof, 3);
+  EXPECT_EQ(poc.mobility.without_relations->t, 1);
+  EXPECT_EQ(poc.mobility.without_relations->r, 2);
+  // The POC equations' own figures (eq. 5 and the intersection of the legs'
+  // POC, first order) are the paper's.
+  EXPECT_EQ(poc.mobility.instantaneous_dof, 3);
+  EXPECT_EQ(poc.mobility.instantaneous_t, 1);
+  EXPECT_EQ(poc.mobility.instantaneous_r, 2);
+  ASSERT_EQ(poc.loops.size(), 3u);
+  for (const auto& loop : poc.loops) EXPECT_EQ(loop.xi(), 6);
+  EXPECT_EQ(poc.legs[3].matrix.t, (std::vector<int>{0, 0, 1}));
+  EXPECT_EQ(poc.legs[3].matrix.r, (std::vector<int>{1, 1, 0}));
 }
 
 TEST(CaseStudy, LegOrderDoesNotChangeDofOrLabel) {
@@ -91,7 +114,7 @@ TEST(CaseStudy, LegOrderDoesNotChangeDofOrLabel) {
 }
 
 TEST(SingleLeg, DofIsTheJointCountAndPocTheLegs) {
-  for (const std::string chain : {"P_|_R||R_|_R||R; 1||4", "U-P-S", "R||R||R||P", "R-P"}) {
+  for (const std::string chain : {"P_|_R||R_|_R||R", "U-P-S", "R||R||R||P", "R-P"}) {
     const Mechanism m(FromChains({chain}, "general", "general"));
     const PocResult poc = AnalyzePoc(m);
     EXPECT_EQ(poc.dof, m.joint_count(0)) << chain;
@@ -99,6 +122,19 @@ TEST(SingleLeg, DofIsTheJointCountAndPocTheLegs) {
     EXPECT_EQ(poc.r, poc.legs[0].xi_r()) << chain;
     EXPECT_TRUE(poc.loops.empty());
   }
+}
+
+TEST(SingleLeg, ARelationItsOwnMotionBreaksCostsTheMotionThatBreaksIt) {
+  // P1 || R4 across R2 || R3: R4 _|_ R3 turns with q2 + q3 about their common
+  // direction, so it stays parallel to P1 only while q2 + q3 = 0: one
+  // equation, 4 DOF (by hand), where the closure alone has all 5.
+  const Mechanism m(FromChains({"P_|_R||R_|_R||R; 1||4"}, "general", "general"));
+  const PocResult poc = AnalyzePoc(m);
+  EXPECT_EQ(poc.dof, 4);
+  EXPECT_TRUE(poc.mobility.leaves_mode);
+  ASSERT_TRUE(poc.mobility.without_relations.has_value());
+  EXPECT_EQ(poc.mobility.without_relations->dof, 5);
+  EXPECT_EQ(poc.mobility.instantaneous_dof, 5);
 }
 
 TEST(Seed, ResultDoesNotDependOnTheDirectionSeed) {

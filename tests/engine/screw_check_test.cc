@@ -317,38 +317,56 @@ TEST(screw_check_realisation, ViolationIsReported) {
 
 // ------------------------------------------------------------ outcomes
 
-TEST(screw_check, LostRelationIsNotFullCycle) {
-  // R1 || R3 across R2, which is parallel to neither: lost as soon as R2 turns
-  // (design.md section 3). At the reference pose the leg shows 1T2R.
+// A relation between non-neighbours that the leg's own motion breaks is
+// topology (design.md section 7): the numeric route follows the motion that
+// keeps it and states the closure's own motion apart. Expected values by hand.
+TEST(screw_check, LostRelationIsKeptByTheDeclaredTopology) {
+  // R1 || R3 across R2, which is parallel to neither: R3 stays parallel to R1
+  // only while R2 does not turn. Keeping it, R1 and R3 turn about parallel
+  // lines: 2 DOF, one rotation and one translation (1T1R); the closure alone
+  // moves all three joints, 1T2R at the reference pose.
   const Mechanism m(FromChains({"R-R-R; 1||3"}, "general", "general"));
   const NumericResult result = CheckNumerically(m);
   ASSERT_EQ(result.status, NumericStatus::kOk) << result.detail;
-  EXPECT_EQ(result.dof, 3);
-  EXPECT_EQ(result.label, "1T2R");
-  EXPECT_FALSE(result.full_cycle);
-  EXPECT_NE(result.detail.find("walk pose 1"), std::string::npos) << result.detail;
+  EXPECT_EQ(result.dof, 2);
+  EXPECT_EQ(result.label, "1T1R");
+  EXPECT_TRUE(result.finite.leaves_mode);
+  ASSERT_TRUE(result.finite.without_relations.has_value());
+  EXPECT_EQ(result.finite.without_relations->dof, 3);
+  EXPECT_EQ(result.finite.without_relations->t, 1);
+  EXPECT_EQ(result.finite.without_relations->r, 2);
+  EXPECT_NE(result.finite.detail.find("L1.J1 and L1.J3 are not parallel"), std::string::npos)
+      << result.finite.detail;
+  // The local dimension test followed the kept relations: nothing lost.
+  EXPECT_TRUE(result.full_cycle);
 }
 
 TEST(screw_check, LostRelationIsFoundWhenTheMotionTypeStays) {
-  // A 6R leg spans every twist before and after the motion, so only the
+  // A 6R leg spans every twist at the reference pose, so only the
   // declared-relation check (design.md lesson (a)) can see R1 || R3 go.
+  // Keeping it locks R2: R1, R3 (parallel) and three generic axes, five
+  // twists with three rotation directions: 2T3R, 5 DOF.
   const Mechanism m(FromChains({"R-R-R-R-R-R; 1||3"}, "general", "general"));
   const NumericResult result = CheckNumerically(m);
   ASSERT_EQ(result.status, NumericStatus::kOk) << result.detail;
-  EXPECT_EQ(result.dof, 6);
-  EXPECT_EQ(result.label, "3T3R");
-  EXPECT_FALSE(result.full_cycle);
-  EXPECT_NE(result.detail.find("L1.J1 and L1.J3 are not parallel after the motion"), std::string::npos)
-      << result.detail;
+  EXPECT_EQ(result.dof, 5);
+  EXPECT_EQ(result.label, "2T3R");
+  ASSERT_TRUE(result.finite.without_relations.has_value());
+  EXPECT_EQ(result.finite.without_relations->dof, 6);
 }
 
-TEST(screw_check, RelationLostInsideAMechanismIsNotFullCycle) {
-  // With a 6-DOF leg beside it, the R-R-R; 1||3 leg moves freely and turns
-  // its R2: R1 || R3 is not kept.
+TEST(screw_check, RelationLostInsideAMechanismIsKeptByTheDeclaredTopology) {
+  // With a 6R leg beside it, the platform moves as the R-R-R; 1||3 leg
+  // keeping R1 || R3 (2 DOF, 1T1R): 9 joints, 6 closure equations and one
+  // relation leave 2; without the relation the closure has 3.
   const Mechanism m(FromChains({"R-R-R; 1||3", "R-R-R-R-R-R"}, "general", "general"));
   const NumericResult result = CheckNumerically(m);
-  ASSERT_NE(result.status, NumericStatus::kAmbiguousRank) << result.detail;
-  EXPECT_FALSE(result.full_cycle);
+  ASSERT_EQ(result.status, NumericStatus::kOk) << result.detail;
+  EXPECT_EQ(result.dof, 2);
+  EXPECT_EQ(result.label, "1T1R");
+  ASSERT_TRUE(result.finite.without_relations.has_value());
+  EXPECT_EQ(result.finite.without_relations->dof, 3);
+  EXPECT_EQ(result.finite.internal_dof, 0);
 }
 
 TEST(screw_check, InstantaneousMobilityIsRigidAndShaky) {

@@ -31,12 +31,20 @@ TEST(JobLegs, CheckedPocIsTheLegsOwnAnalyzePoc) {
     const GeneratedLeg& leg = job.generated[i];
     engine::MechanismSpec single;
     single.legs.push_back(engine::LegFromMatrix(leg.matrix, leg.label));
+    // The leg's POC is the POC rules' (first order, the instantaneous
+    // figures): a leg whose own motion breaks a relation that a mechanism's
+    // closure may keep (leg_invariant 0) moves less on its own.
     const engine::PocResult poc = engine::AnalyzePoc(engine::Mechanism(single));
-    ASSERT_EQ(leg.t, poc.t) << leg.chain;
-    ASSERT_EQ(leg.r, poc.r) << leg.chain;
+    const engine::FiniteMobility& rules = poc.mobility;
+    ASSERT_EQ(leg.t, rules.instantaneous_t) << leg.chain;
+    ASSERT_EQ(leg.r, rules.instantaneous_r) << leg.chain;
+    if (leg.leg_invariant) {
+      EXPECT_EQ(poc.t, rules.instantaneous_t) << leg.chain;
+      EXPECT_EQ(poc.r, rules.instantaneous_r) << leg.chain;
+    }
     const LegSummary& summary = job.table.summaries[i];
-    EXPECT_EQ(summary.t, poc.t) << leg.chain;
-    EXPECT_EQ(summary.r, poc.r) << leg.chain;
+    EXPECT_EQ(summary.t, leg.t) << leg.chain;
+    EXPECT_EQ(summary.r, leg.r) << leg.chain;
     EXPECT_EQ(summary.joints, leg.joint_count) << leg.chain;
     EXPECT_EQ(summary.first_revolute, leg.matrix.front().front() == engine::kRevoluteCode);
     EXPECT_EQ(summary.last_revolute, leg.matrix.back().back() == engine::kRevoluteCode);
