@@ -181,13 +181,21 @@ void PrintSummary(const EnumerateOptions& options, const enumerate::JobLegs& leg
               static_cast<unsigned long long>(summary.invalid),
               static_cast<unsigned long long>(summary.verified), seconds, threads);
   std::printf("this run by finite mobility: %llu mobile (finite DOF > 0); reference "
-              "configuration %llu regular, %llu shaky, %llu singular\n",
+              "configuration %llu regular, %llu shaky, %llu singular; %llu undecided geometry "
+              "(the relations fix no generic geometry); %llu whose declared relations no "
+              "motion keeps\n",
               static_cast<unsigned long long>(summary.mobile),
               static_cast<unsigned long long>(summary.by_class[0]),
               static_cast<unsigned long long>(summary.by_class[1]),
-              static_cast<unsigned long long>(summary.by_class[2]));
+              static_cast<unsigned long long>(summary.by_class[2]),
+              static_cast<unsigned long long>(summary.undecided_geometry),
+              static_cast<unsigned long long>(summary.relations_not_kept));
+  std::printf("this run by the default listing: %llu listed (their declared relations kept by "
+              "a motion, mobile, decided, regular, free of degenerate geometry)\n",
+              static_cast<unsigned long long>(summary.listed));
   std::printf("this run by actuation: %llu with a valid scheme of motors, %llu of them with "
-              "the best on the base, %llu undecided (not regular)%s\n",
+              "the best on the base, %llu undecided (a shaky or singular configuration, or an "
+              "undecided result)%s\n",
               static_cast<unsigned long long>(summary.actuated),
               static_cast<unsigned long long>(summary.base_actuated),
               static_cast<unsigned long long>(summary.actuation_undecided),

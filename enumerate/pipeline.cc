@@ -52,6 +52,10 @@ class Deduplicator {
       const engine::MechanismSummary& m = item.summary;
       ++summary.by_class[static_cast<int>(m.mobility.mobility_class)];
       summary.mobile += m.dof > 0;
+      summary.undecided_geometry += m.status == engine::PocStatus::kUndecidedGeometry;
+      const engine::HiddenReason listing = m.Listing();
+      summary.relations_not_kept += listing == engine::HiddenReason::kRelationsNotKept;
+      summary.listed += listing == engine::HiddenReason::kListed;
       summary.verified += m.numeric.has_value();
       if (m.actuation) {
         summary.actuation_undecided += !m.actuation->decided;

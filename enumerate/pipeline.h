@@ -57,6 +57,13 @@ struct PipelineSummary {
   /// above 0).
   std::array<std::uint64_t, 3> by_class{};
   std::uint64_t mobile = 0;
+  /// Stored rows whose realisation met a relation the closure does not state
+  /// in every sample, even with the forced relations added (PocStatus::
+  /// kUndecidedGeometry); rows whose declared relations no motion keeps
+  /// (HiddenReason::kRelationsNotKept); rows the default query lists.
+  std::uint64_t undecided_geometry = 0;
+  std::uint64_t relations_not_kept = 0;
+  std::uint64_t listed = 0;
   /// Stored rows whose actuation was decided with a valid scheme, of them
   /// those whose best scheme has its motors on the base, and the rows whose
   /// actuation could not be decided (engine/analysis/actuation.h).

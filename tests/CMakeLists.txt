@@ -11,6 +11,8 @@ include(GoogleTest)
 set(long_tests_cli_query_filters_test "*")
 set(long_tests_cli_catalogue_faults_test
   "CatalogueFaultsTest.KillNine*:CatalogueFaultsTest.DiskFull*:CatalogueFaultsTest.CtrlC*:CatalogueFaultsTest.QueriesWhileARunWrites*")
+set(long_tests_engine_declared_motion_check_test
+  "DeclaredMotionCheck.AgreesWithTheCatalogueRowsOfTheDeclaredTopology")
 set(long_tests_cli_enumerate_test
   "EnumerateTest.CtrlCStopsCleanlyAndResumes:EnumerateTest.KillNineThenResumeGivesTheUninterruptedCatalogue")
 

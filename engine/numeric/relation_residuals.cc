@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <initializer_list>
 #include <utility>
 
 #include <Eigen/QR>
@@ -85,6 +86,24 @@ RelationResiduals::RelationResiduals(const Mechanism& mechanism) : mechanism_(me
 bool RelationResiduals::Together(int a, int b) const {
   if (leg_of_[a] == leg_of_[b]) return std::abs(position_[a] - position_[b]) <= 1;
   return (position_[a] == 0 && position_[b] == 0) || (last_[a] && last_[b]);
+}
+
+bool RelationResiduals::OneBody(std::initializer_list<int> joints) const {
+  const int first = *joints.begin();
+  bool base = true;
+  bool platform = true;
+  bool one_link = true;
+  int low = position_[first];
+  int high = position_[first];
+  for (int j : joints) {
+    base = base && position_[j] == 0;
+    platform = platform && last_[j];
+    one_link = one_link && leg_of_[j] == leg_of_[first];
+    low = std::min(low, position_[j]);
+    high = std::max(high, position_[j]);
+  }
+  // Joints j and j + 1 of a leg both sit on link j.
+  return base || platform || (one_link && high - low <= 1);
 }
 
 bool RelationResiduals::Revolute(int j) const {
@@ -195,11 +214,15 @@ void RelationResiduals::AddPlaneEquations() {
     }
     if (Revolute(a) && Revolute(b) && !Together(a, b)) Add(Kind::kMeet, a, b);
     for (int c : in_plane) {
-      if (c == a || c == b || (Together(a, c) && Together(b, c))) continue;
-      if (!closure.Parallel(c, a) && !closure.Parallel(c, b)) {
+      if (c == a || c == b) continue;
+      // An equation holds by itself only where every axis in it is on one
+      // body: the plane's normal comes from a and b, so two platform lines
+      // c and anchor leave the plane of two base directions when the
+      // platform turns.
+      if (!closure.Parallel(c, a) && !closure.Parallel(c, b) && !OneBody({a, b, c})) {
         Add(Kind::kDirectionInPlane, a, b, c);
       }
-      if (Revolute(c) && c != anchor && !Together(anchor, c)) {
+      if (Revolute(c) && c != anchor && !OneBody({a, b, c, anchor})) {
         Add(Kind::kPointInPlane, a, b, c, anchor);
       }
     }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "engine/model/mechanism.h"
@@ -72,6 +73,8 @@ class RelationResiduals {
   void Add(Kind kind, int a, int b, int c = -1, int d = -1);
   // Axes on one body keep their relation (no equation needed).
   bool Together(int a, int b) const;
+  // Every joint of `joints` on one body (the base, the platform, or one link).
+  bool OneBody(std::initializer_list<int> joints) const;
   bool Revolute(int j) const;
 
   const Mechanism& mechanism_;
