@@ -150,7 +150,7 @@ void UnpackMotionCode(std::int64_t motion, MechanismRow& row) {
   m.keeps_relations = bits::kBreaksRelations.Get(motion) == 0;
   m.without_relations.reset();
   if (bits::kWithoutRelations.Get(motion) != 0) {
-    m.without_relations = engine::MobilitySummary::Figures{
+    m.without_relations = engine::MotionFigures{
         static_cast<int>(bits::kWithoutRelationsDof.Get(motion)),
         static_cast<int>(bits::kWithoutRelationsT.Get(motion)),
         static_cast<int>(bits::kWithoutRelationsR.Get(motion))};

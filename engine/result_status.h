@@ -51,4 +51,14 @@ enum class MobilityClass : std::uint8_t {
   kSingular = 2,
 };
 
+/// A finite motion's figures: its DOF, platform translations and rotations
+/// (the closure's own motion beside the declared topology's, FiniteMobility::
+/// without_relations and MobilitySummary::without_relations).
+struct MotionFigures {
+  int dof = 0;
+  int t = 0;
+  int r = 0;
+  friend bool operator==(const MotionFigures&, const MotionFigures&) = default;
+};
+
 }  // namespace pocsynth::engine

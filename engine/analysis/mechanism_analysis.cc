@@ -21,11 +21,7 @@ MechanismSummary SummaryOf(const PocResult& poc, const NumericResult* numeric,
   out.mobility = {m.mobility_class, m.instantaneous_dof, m.instantaneous_t, m.instantaneous_r,
                   m.internal_dof, m.pure, m.decided, m.leaves_mode, m.keeps_relations,
                   std::nullopt};
-  if (m.without_relations) {
-    out.mobility.without_relations =
-        MobilitySummary::Figures{m.without_relations->dof, m.without_relations->t,
-                                 m.without_relations->r};
-  }
+  out.mobility.without_relations = m.without_relations;
   if (numeric != nullptr) {
     out.numeric = NumericSummary{numeric->dof,          numeric->t,
                                  numeric->r,            numeric->full_cycle,

@@ -35,13 +35,7 @@ struct MobilitySummary {
   /// The closure's own finite motion where it differs from the declared
   /// topology's (FiniteMobility::without_relations; each figure in the ranges
   /// above).
-  struct Figures {
-    int dof = 0;
-    int t = 0;
-    int r = 0;
-    friend bool operator==(const Figures&, const Figures&) = default;
-  };
-  std::optional<Figures> without_relations;
+  std::optional<MotionFigures> without_relations;
 
   friend bool operator==(const MobilitySummary&, const MobilitySummary&) = default;
 };

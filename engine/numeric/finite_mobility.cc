@@ -475,9 +475,9 @@ FiniteMobility KeepDeclaredRelations(const LoopKinematics& kinematics,
   // The relations' configurations lie in the closure's: where their motion
   // is larger than the closure's sampled one, that sample missed it (Newton
   // drawn back along a thin branch), and its figures say nothing.
-  const FiniteMobility::Figures own{closure.dof, closure.t, closure.r};
+  const MotionFigures own{closure.dof, closure.t, closure.r};
   const bool sample_missed = mode.decided && mode.dof > closure.dof;
-  if (!sample_missed && own != FiniteMobility::Figures{mode.dof, mode.t, mode.r}) {
+  if (!sample_missed && own != MotionFigures{mode.dof, mode.t, mode.r}) {
     mode.without_relations = own;
   }
   mode.keeps_relations = !mode.decided || mode.dof > 0;

@@ -112,13 +112,7 @@ struct FiniteMobility {
   bool leaves_mode = false;
   /// The closure's own finite motion where it differs from the declared
   /// topology's (dof, t or r); unset when they are equal.
-  struct Figures {
-    int dof = 0;
-    int t = 0;
-    int r = 0;
-    friend bool operator==(const Figures&, const Figures&) = default;
-  };
-  std::optional<Figures> without_relations;
+  std::optional<MotionFigures> without_relations;
   /// The figures were sampled on the closure with the relation equations
   /// (leaves_mode, a declared topology that no motion keeps, or a motion of
   /// the relations that the closure's own sample missed), not on the closure

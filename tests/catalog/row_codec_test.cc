@@ -267,6 +267,7 @@ TEST(CatalogRowCodec, UndecidedFiniteMobilityAndModesRoundTripAndTheViewShowsThe
   std::vector<bool> decided;
   std::vector<bool> leaves;
   std::vector<bool> keeps;
+  std::vector<std::optional<engine::MotionFigures>> without;
   for (int i = 0; i < 200; ++i) {
     MechanismRow row = RandomRow(random);
     row.mobility.instantaneous_dof = row.dof;
@@ -275,6 +276,9 @@ TEST(CatalogRowCodec, UndecidedFiniteMobilityAndModesRoundTripAndTheViewShowsThe
     row.mobility.decided = i % 3 != 0;
     row.mobility.leaves_mode = i % 5 == 1;
     row.mobility.keeps_relations = i % 7 != 2;
+    if (i % 4 == 1) {
+      row.mobility.without_relations = engine::MotionFigures{i % 32, (i / 3) % 4, (i / 5) % 4};
+    }
     MechanismRow back = row;
     back.mobility = {};
     UnpackMotionCode(PackMotionCode(row), back);
@@ -283,15 +287,23 @@ TEST(CatalogRowCodec, UndecidedFiniteMobilityAndModesRoundTripAndTheViewShowsThe
     decided.push_back(row.mobility.decided);
     leaves.push_back(row.mobility.leaves_mode);
     keeps.push_back(row.mobility.keeps_relations);
+    without.push_back(row.mobility.without_relations);
   }
   Statement select(db,
-                   "SELECT finite_decided, leaves_mode, keeps_relations FROM mechanisms_readable "
-                   "ORDER BY id");
+                   "SELECT finite_decided, leaves_mode, keeps_relations, dof_without_relations, "
+                   "label_without_relations FROM mechanisms_readable ORDER BY id");
   for (std::size_t i = 0; i < decided.size(); ++i) {
     ASSERT_TRUE(select.Step());
     EXPECT_EQ(select.ColumnInt(0), decided[i] ? 1 : 0);
     EXPECT_EQ(select.ColumnInt(1), leaves[i] ? 1 : 0);
     EXPECT_EQ(select.ColumnInt(2), keeps[i] ? 1 : 0);
+    if (without[i]) {
+      EXPECT_EQ(select.ColumnInt(3), without[i]->dof);
+      EXPECT_EQ(select.ColumnText(4), engine::MotionLabel(without[i]->t, without[i]->r));
+    } else {
+      EXPECT_TRUE(select.ColumnIsNull(3));
+      EXPECT_TRUE(select.ColumnIsNull(4));
+    }
   }
 }
 
