@@ -17,14 +17,15 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "catalog/database.h"
+#include "catalog/statement.h"
 #include "engine/model/mechanism.h"
 #include "engine/notation/mechanism_notation.h"
 #include "engine/realisation/forced_relations.h"
@@ -311,14 +312,6 @@ Motion CheckMotion(const Mechanism& mechanism, const Realisation& geometry, std:
   return out;
 }
 
-std::vector<nlohmann::json> Rows(const std::string& db, const std::string& args) {
-  const auto result = RunPocsynth("query --db " + ShellQuote(db) + " " + args + " --json");
-  EXPECT_EQ(result.status, 0) << result.err;
-  std::vector<nlohmann::json> rows;
-  for (const auto& row : nlohmann::json::parse(result.out)) rows.push_back(row);
-  return rows;
-}
-
 // Expected values by hand (tests/engine/screw_check_test.cc derives them):
 // the check itself, before it judges the engine.
 TEST(DeclaredMotionCheck, GivesTheHandValues) {
@@ -344,27 +337,43 @@ TEST(DeclaredMotionCheck, AgreesWithTheCatalogueRowsOfTheDeclaredTopology) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("pocsynth_declared_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const std::string db = (dir / "c4.db").string();
-  ASSERT_EQ(RunPocsynth("enumerate --db " + ShellQuote(db) + " --legs 3 --max-joints 4").status,
-            0);
-  std::vector<nlohmann::json> listed = Rows(db, "");
-  std::vector<nlohmann::json> moved_otherwise;
-  for (const auto& row : Rows(db, "--all")) {
-    if (row["mobility"].contains("without_relations") && row["mobility"]["decided"] == true) {
-      moved_otherwise.push_back(row);
-    }
+  // POCSYNTH_DECLARED_CHECK_DB names another catalogue to sample (the
+  // 5-joint one, opt-in: it is not built here).
+  const char* given = std::getenv("POCSYNTH_DECLARED_CHECK_DB");
+  const std::string db = given != nullptr ? std::string(given) : (dir / "c4.db").string();
+  if (given == nullptr) {
+    ASSERT_EQ(RunPocsynth("enumerate --db " + ShellQuote(db) + " --legs 3 --max-joints 4").status,
+              0);
   }
-  std::mt19937_64 rng(20261222);
-  std::shuffle(listed.begin(), listed.end(), rng);
-  std::shuffle(moved_otherwise.begin(), moved_otherwise.end(), rng);
-  listed.resize(std::min<std::size_t>(listed.size(), 100));
-  moved_otherwise.resize(std::min<std::size_t>(moved_otherwise.size(), 100));
+  // Deterministic samples (a multiplicative hash of the id orders them).
+  struct Row {
+    std::string notation;
+    int dof;
+    int t;
+    int r;
+  };
+  const auto sample = [&db](const std::string& where) {
+    catalog::Database database(db, catalog::Database::Mode::kReadOnly);
+    catalog::Statement select(
+        database, "SELECT notation, dof, t, r FROM mechanisms_readable WHERE " + where +
+                      " ORDER BY (id * 2654435761) % 4294967291 LIMIT 100");
+    std::vector<Row> rows;
+    while (select.Step()) {
+      rows.push_back({select.ColumnText(0), select.ColumnInt(1), select.ColumnInt(2),
+                      select.ColumnInt(3)});
+    }
+    return rows;
+  };
+  const std::vector<Row> listed = sample("listed");
+  const std::vector<Row> moved_otherwise =
+      sample("dof_without_relations IS NOT NULL AND finite_decided");
   ASSERT_EQ(listed.size(), 100u);
   ASSERT_EQ(moved_otherwise.size(), 100u);
   int undecided = 0;
-  for (const auto* sample : {&listed, &moved_otherwise}) {
-    for (const auto& row : *sample) {
-      const std::string notation = row["notation"];
+  int checked = 0;
+  for (const auto* rows : {&listed, &moved_otherwise}) {
+    for (const Row& row : *rows) {
+      const std::string& notation = row.notation;
       // The mechanism as the engine analyses it: with the relations its legs
       // and arrangements force (the mechanism-level closure), which are
       // part of the declared topology's statement, not of the check.
@@ -383,11 +392,14 @@ TEST(DeclaredMotionCheck, AgreesWithTheCatalogueRowsOfTheDeclaredTopology) {
         std::printf("  the check could not decide: %s\n", notation.c_str());
         continue;
       }
-      EXPECT_EQ(got.dof, row["dof"].get<int>()) << notation;
-      EXPECT_EQ(got.t, row["poc"]["t"].get<int>()) << notation;
-      EXPECT_EQ(got.r, row["poc"]["r"].get<int>()) << notation;
+      ++checked;
+      EXPECT_EQ(got.dof, row.dof) << notation;
+      EXPECT_EQ(got.t, row.t) << notation;
+      EXPECT_EQ(got.r, row.r) << notation;
     }
   }
+  std::printf("declared motion check: %d rows decided by the check, %d not\n", checked,
+              undecided);
   // The check's own samples may fail to project or stay unclear (7 of the
   // 200 here, 2026-12-22, every one a row whose closure alone moves
   // otherwise); never more than a few.

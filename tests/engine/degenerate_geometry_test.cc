@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/analysis/mechanism_analysis.h"
 #include "engine/model/mechanism.h"
 #include "engine/notation/mechanism_json.h"
 #include "engine/notation/mechanism_notation.h"
@@ -61,6 +62,13 @@ TEST(DegenerateGeometry, StatedCoincidencesAreTopology) {
       SpecFromTexts({"R_|_R_|_P_|_R; 2||4", "R_|_R_|_P_|_R; 2||4", "S-P_|_R"},
                     "[[8,3,0],[3,8,0],[0,0,8]]", "[[8,1,0],[1,8,0],[0,0,8]]")));
   EXPECT_FALSE(exechon.any()) << exechon.found.front().text;
+  // And a catalogue would list it: 3 DOF, 1T2R, regular, decided.
+  const MechanismAnalysis analysis = AnalyseMechanism(
+      Mechanism(SpecFromTexts({"R_|_R_|_P_|_R; 2||4", "R_|_R_|_P_|_R; 2||4", "S-P_|_R"},
+                              "[[8,3,0],[3,8,0],[0,0,8]]", "[[8,1,0],[1,8,0],[0,0,8]]")),
+      AnalysisOptions{});
+  EXPECT_EQ(analysis.summary.dof, 3);
+  EXPECT_EQ(analysis.summary.Listing(), HiddenReason::kListed);
 }
 
 TEST(DegenerateGeometry, LegsOfOnlyPrismaticJoints) {
