@@ -6,7 +6,7 @@
 // and the relations together. Only the realisation (a generic geometry of
 // the relations) and the closure's statement of which relations hold (with
 // the relations the legs and arrangements force, AddForcedRelations) come
-// from the engine. Run on a random sample of the 4-joint catalogue's listed
+// from the engine. Run on a deterministic sample of the 4-joint catalogue's listed
 // rows and of its rows whose closure alone moves otherwise; the engine's
 // stored DOF, t and r must be the check's.
 #include <unistd.h>
@@ -400,9 +400,9 @@ TEST(DeclaredMotionCheck, AgreesWithTheCatalogueRowsOfTheDeclaredTopology) {
   }
   std::printf("declared motion check: %d rows decided by the check, %d not\n", checked,
               undecided);
-  // The check's own samples may fail to project or stay unclear (7 of the
-  // 200 here, 2026-12-22, every one a row whose closure alone moves
-  // otherwise); never more than a few.
+  // The check's own samples may fail to project or stay unclear: 6 of the
+  // 200 rows of the 4-joint catalogue (2026-12-22), never more than a few
+  // (30 of the 5-joint catalogue's, README: this bound is the 4-joint one).
   EXPECT_LE(undecided, 10);
   std::filesystem::remove_all(dir);
 }
