@@ -413,6 +413,17 @@ const char* FiniteMethodName(FiniteMethod method) {
 
 namespace {
 
+// The result where a first order's rank is unclear: undecided, with the
+// first-order figures.
+FiniteMobility UnclearFirstOrder(const FirstOrder& first, const char* detail) {
+  FiniteMobility out;
+  SetInstantaneous(first, out);
+  AsInstantaneous(first, out);
+  out.decided = false;
+  out.detail = detail;
+  return out;
+}
+
 // The configurations that keep the declared relations, sampled as the
 // closure's are: the local dimension test on the loop closure and the
 // relation equations together, from their first order at q0 (rigid where
@@ -422,14 +433,11 @@ FiniteMobility DeclaredMotion(const LoopKinematics& kinematics, const RelationRe
   LoopState home;
   kinematics.Evaluate(JointVector::Zero(kinematics.total()), home);
   const FirstOrder keeping = FirstOrderKeeping(kinematics, home, relations, kReferenceRule);
-  FiniteMobility out;
   if (!keeping.clear || !keeping.platform_clear) {
-    AsInstantaneous(keeping, out);
-    out.decided = false;
-    out.detail = "the rank of the closure with the declared relations is unclear";
-    return out;
+    return UnclearFirstOrder(keeping,
+                             "the rank of the closure with the declared relations is unclear");
   }
-  if (keeping.dof == 0) return out;  // rigid at first order: rigid
+  if (keeping.dof == 0) return FiniteMobility{};  // rigid at first order: rigid
   FiniteOptions mode_options = options;
   mode_options.seed = DeriveSeed(options.seed, 0x30de);
   LocalDimensionTest test(kinematics, keeping, mode_options, &relations);
@@ -439,8 +447,8 @@ FiniteMobility DeclaredMotion(const LoopKinematics& kinematics, const RelationRe
 }
 
 // Makes the closure's finite result `closure` the declared topology's
-// (design.md section 7); `sampled` says whether the figures are now those of
-// the closure with the relation equations. A smooth motion of the closure
+// (design.md section 7); follows_relations says whether the figures are now
+// those of the closure with the relation equations. A smooth motion of the closure
 // whose sample kept the relations is theirs (V is smooth at a regular q0: the
 // relations hold on all of it near q0 or on a thinner part, which a sample at
 // the test radius leaves by far more than the check's tolerance). Otherwise
@@ -450,9 +458,7 @@ FiniteMobility DeclaredMotion(const LoopKinematics& kinematics, const RelationRe
 // missed a larger motion of theirs (Newton drawn back to q0 along a thin
 // cusp), which then stands.
 FiniteMobility KeepDeclaredRelations(const LoopKinematics& kinematics,
-                                     const FiniteOptions& options, FiniteMobility closure,
-                                     bool& sampled) {
-  sampled = false;
+                                     const FiniteOptions& options, FiniteMobility closure) {
   if (!closure.decided) return closure;
   const bool broke = !closure.keeps_relations;
   if (!broke && closure.mobility_class == MobilityClass::kRegular) return closure;
@@ -466,11 +472,9 @@ FiniteMobility KeepDeclaredRelations(const LoopKinematics& kinematics,
   mode.instantaneous_r = closure.instantaneous_r;
   if (!broke) {
     if (!mode.decided || mode.dof <= closure.dof) return closure;
-    sampled = true;
     mode.follows_relations = true;
     return mode;
   }
-  sampled = true;
   mode.follows_relations = true;
   // The relations' configurations lie in the closure's: where their motion
   // is larger than the closure's sampled one, that sample missed it (Newton
@@ -490,14 +494,11 @@ FiniteMobility KeepDeclaredRelations(const LoopKinematics& kinematics,
 // local dimension test.
 FiniteMobility AnalyseClosure(const LoopKinematics& kinematics, const FirstOrder& first,
                               const FiniteOptions& options) {
+  if (!first.clear || !first.platform_clear) {
+    return UnclearFirstOrder(first, "the rank at the reference configuration is unclear");
+  }
   FiniteMobility out;
   SetInstantaneous(first, out);
-  if (!first.clear || !first.platform_clear) {
-    AsInstantaneous(first, out);
-    out.decided = false;
-    out.detail = "the rank at the reference configuration is unclear";
-    return out;
-  }
   if (first.dof == 0) return out;  // rigid at first order: rigid
   if (options.second_order_shortcut) {
     bool regular = first.left_null.cols() == 0;
@@ -549,10 +550,8 @@ FiniteMobility AnalyseFiniteMobility(const Mechanism& mechanism,
                                      const FiniteOptions& options) {
   const LoopKinematics kinematics(mechanism, realisation);
   const FirstOrder first = FirstOrderAt(kinematics.home(), kinematics.total());
-  bool sampled = false;
   return Finished(
-      KeepDeclaredRelations(kinematics, options, AnalyseClosure(kinematics, first, options),
-                            sampled));
+      KeepDeclaredRelations(kinematics, options, AnalyseClosure(kinematics, first, options)));
 }
 
 FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
@@ -564,7 +563,6 @@ FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
                                    const BasisMatrix& platform,
                                    const FiniteOptions& options) {
   FiniteMobility out;
-  bool sampled = false;
   if (dof > 0) {
     const LoopKinematics kinematics(mechanism, realisation);
     if (overconstraints > 0) {
@@ -594,7 +592,7 @@ FiniteMobility FiniteMobilityOfPoc(const Mechanism& mechanism,
     out.instantaneous_dof = dof;
     out.instantaneous_t = t;
     out.instantaneous_r = r;
-    out = KeepDeclaredRelations(kinematics, options, std::move(out), sampled);
+    out = KeepDeclaredRelations(kinematics, options, std::move(out));
   }
   return Finished(std::move(out));
 }
