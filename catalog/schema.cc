@@ -88,14 +88,18 @@ void CheckSchema(Database& db) {
     // operation mode keeps the declared relations, version 4 no listing
     // decision (the degenerate geometry was computed at query time), version
     // 5 the closure's motion where it breaks a declared relation at a
-    // regular configuration; none can be migrated without analysing the rows
-    // again.
+    // regular configuration, version 6 results that one realisation left in
+    // doubt (the routes disagreeing, or a motion at a non-regular reference
+    // configuration) decided on that realisation; none can be migrated
+    // without analysing the rows again.
     const char* what = *version == 1   ? "first-order mobility"
                        : *version == 2 ? "no actuation schemes"
                        : *version == 3 ? "no operation modes of the declared relations"
                        : *version == 4 ? "no stored degenerate geometry, which the listing needs"
-                                       : "motions that break the declared relations stored as "
-                                         "the answer";
+                       : *version == 5 ? "motions that break the declared relations stored as "
+                                         "the answer"
+                                       : "doubtful results decided on one realisation, without "
+                                         "a vote over realisations";
     throw Error(fmt::format(
         "{} has catalogue schema version {} ({}); this program reads version "
         "{}: rebuild it with `pocsynth enumerate --db NEW.db` and the parameters of its run{}",

@@ -12,7 +12,7 @@ class Database;
 class SqliteError;
 
 /// meta.schema_version written by schema/catalogue.sql.
-inline constexpr int kSchemaVersion = 6;
+inline constexpr int kSchemaVersion = 7;
 /// The query index, dropped while a run writes and rebuilt when it finishes.
 inline constexpr const char* kQueryIndexName = "mechanisms_by_poc";
 

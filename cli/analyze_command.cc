@@ -31,6 +31,27 @@
 #include "engine/analysis/degenerate_geometry.h"
 
 namespace pocsynth::cli {
+namespace {
+
+// How the realisations decided the result (engine/analysis/realisation_vote.h).
+nlohmann::json VoteJson(const engine::RealisationVote& vote) {
+  return {{"samples", vote.samples}, {"agreeing", vote.agreeing}};
+}
+
+std::string VoteText(const engine::MechanismAnalysis& analysis) {
+  if (!analysis.poc_vote.ran()) return "";
+  std::string numeric;
+  if (analysis.numeric_vote.ran()) {
+    numeric = fmt::format("; numeric check: {} of {}", analysis.numeric_vote.agreeing,
+                          analysis.numeric_vote.samples);
+  }
+  return fmt::format(
+      "Realisations: the first ones left the result in doubt, a vote over {} decided it "
+      "(realisations finding the kept DOF, t and r: POC route {} of {}{})\n",
+      analysis.poc_vote.samples, analysis.poc_vote.agreeing, analysis.poc_vote.samples, numeric);
+}
+
+}  // namespace
 
 int RunAnalyze(const AnalyzeOptions& options) {
   ResolvedMechanism resolved = ResolveMechanism(options.input, "analyze");
@@ -62,6 +83,9 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["forced_relations"] = analysis.forced_relations;
+    out["realisation_vote"] = {
+        {"poc", VoteJson(analysis.poc_vote)},
+        {"numeric", analysis.numeric ? VoteJson(analysis.numeric_vote) : nlohmann::json()}};
     out["degenerate"] = DegenerateJson(degenerate);
     out["actuation"] = ActuationJson(mechanism, schemes, given);
     out["geometry"] = GeometryJson(mechanism, draw::DisplayRealisation(mechanism));
@@ -80,6 +104,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
         "Forced relations (the legs and arrangements together; analysed with them): {}\n",
         fmt::join(analysis.forced_relations, "; "));
   }
+  text += VoteText(analysis);
   text += ActuationText(mechanism, schemes, given);
   text += DegenerateText(degenerate);
   if (row) {

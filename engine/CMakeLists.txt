@@ -42,6 +42,7 @@ add_library(pocsynth_engine
   poc/arrangement_directions.cc
   analysis/actuation.cc
   analysis/degenerate_geometry.cc
+  analysis/realisation_vote.cc
   analysis/mechanism_summary.cc
   analysis/mechanism_analysis.cc
 )

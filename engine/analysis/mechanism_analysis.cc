@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "engine/analysis/engine_agreement.h"
+#include "engine/analysis/realisation_vote.h"
 #include "engine/error.h"
 #include "engine/realisation/forced_relations.h"
 
@@ -57,7 +58,7 @@ MechanismAnalysis AnalyseMechanism(const Mechanism& mechanism, const AnalysisOpt
 std::optional<MechanismAnalysis> TryAnalyseMechanism(const Mechanism& mechanism,
                                                      const AnalysisOptions& options,
                                                      std::string* why) {
-  std::optional<Realisation> geometry = TryRealiseGeometry(mechanism, kDefaultPocSeed, why);
+  std::optional<Realisation> geometry = TryRealiseGeometry(mechanism, options.poc_seed, why);
   if (!geometry) return std::nullopt;
   MechanismAnalysis out;
   // The mechanism-level closure: relations the legs and arrangements force
@@ -65,7 +66,7 @@ std::optional<MechanismAnalysis> TryAnalyseMechanism(const Mechanism& mechanism,
   std::optional<Mechanism> forced;
   if (!geometry->generic) {
     forced = mechanism;
-    out.forced_relations = AddForcedRelations(*forced, *geometry, kDefaultPocSeed);
+    out.forced_relations = AddForcedRelations(*forced, *geometry, options.poc_seed);
   }
   const Mechanism& analysed = out.forced_relations.empty() ? mechanism : *forced;
   out.geometry = std::move(*geometry);
@@ -74,8 +75,28 @@ std::optional<MechanismAnalysis> TryAnalyseMechanism(const Mechanism& mechanism,
   const auto runs = [](RunWhen when, bool condition) {
     return when == RunWhen::kAlways || (when == RunWhen::kIfMobile && condition);
   };
+  NumericOptions numeric_options;
+  numeric_options.seed = options.numeric_seed;
   if (runs(options.numeric_check, mobile_first_order)) {
-    out.numeric = CheckNumerically(analysed);
+    out.numeric = CheckNumerically(analysed, numeric_options);
+  }
+  // A result the first realisations leave in doubt (the routes not agreeing,
+  // or a motion at a non-regular reference configuration) is decided by a vote over
+  // realisations on both routes (realisation_vote.h).
+  const bool doubtful = out.numeric ? NeedsVote(out.poc, *out.numeric)
+                                    : out.poc.dof > 0 && out.poc.mobility.mobility_class !=
+                                                             MobilityClass::kRegular;
+  if (doubtful && options.vote) {
+    VotedPoc poc = VotePocRoute(analysed, std::move(out.geometry), std::move(out.poc),
+                                options.name_directions, options.finite_mobility);
+    out.geometry = std::move(poc.geometry);
+    out.poc = std::move(poc.poc);
+    out.poc_vote = poc.vote;
+    if (out.numeric) {
+      VotedNumeric numeric = VoteNumericRoute(analysed, std::move(*out.numeric), numeric_options);
+      out.numeric = std::move(numeric.result);
+      out.numeric_vote = numeric.vote;
+    }
   }
   if (runs(options.actuation, out.numeric.has_value())) {
     out.schemes = ActuationAnalysis(analysed, out.geometry, out.poc).Schemes(

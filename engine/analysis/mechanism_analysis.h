@@ -13,6 +13,7 @@
 #include "engine/numeric/screw_check.h"
 #include "engine/poc/mobility.h"
 #include "engine/analysis/degenerate_geometry.h"
+#include "engine/analysis/realisation_vote.h"
 #include "engine/realisation/geometric_realisation.h"
 
 namespace pocsynth::engine {
@@ -40,6 +41,13 @@ struct AnalysisOptions {
   /// Valid schemes kept in `schemes` (every candidate is counted anyway).
   int listed_schemes = 1;
   RunWhen degeneracy = RunWhen::kIfMobile;
+  /// The first realisation of each route: the POC route's, and the numeric
+  /// check's (tests vary them to show a result does not depend on them).
+  std::uint64_t poc_seed = kDefaultPocSeed;
+  std::uint64_t numeric_seed = kDefaultNumericSeed;
+  /// Decide doubtful results by a vote over realisations (NeedsVote); off
+  /// only where a test or benchmark measures the single realisation.
+  bool vote = true;
 };
 
 /// Everything one analysis found: the parts a report prints, and the summary
@@ -49,9 +57,14 @@ struct MechanismAnalysis {
   /// Relations the legs and arrangements force together, added to the
   /// closure before the analysis (AddForcedRelations; their texts).
   std::vector<std::string> forced_relations;
-  Realisation geometry;  ///< the POC route's realisation (kDefaultPocSeed)
+  /// The POC route's realisation: at `poc_seed`, or the vote's kept one.
+  Realisation geometry;
   PocResult poc;
   std::optional<NumericResult> numeric;
+  /// How each route's result was decided (samples 1: on its first
+  /// realisation, no vote ran).
+  RealisationVote poc_vote;
+  RealisationVote numeric_vote;
   std::optional<ActuationSchemes> schemes;
   std::optional<DegenerateGeometry> degenerate;
   MechanismSummary summary;

@@ -242,10 +242,10 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   { CatalogueWriter writer(newer, Options()); }
   {
     Database db(newer);
-    db.Execute("UPDATE meta SET value = 7 WHERE key = 'schema_version'");
+    db.Execute("UPDATE meta SET value = 8 WHERE key = 'schema_version'");
   }
   EXPECT_NE(ErrorMessage([&] { CatalogueWriter writer(newer, Options(true)); })
-                .find("has catalogue schema version 7; this program reads version 6"),
+                .find("has catalogue schema version 8; this program reads version 7"),
             std::string::npos);
 
   // Version 1 stored first-order mobility: refused with the way to rebuild.
@@ -258,7 +258,7 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
   const std::string message =
       ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
   EXPECT_NE(message.find("has catalogue schema version 1 (first-order mobility); this program "
-                         "reads version 6: rebuild it with `pocsynth enumerate"),
+                         "reads version 7: rebuild it with `pocsynth enumerate"),
             std::string::npos)
       << message;
   EXPECT_NE(message.find("runs.parameters"), std::string::npos) << message;
@@ -270,7 +270,8 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
       {2, "no actuation schemes"},
       {3, "no operation modes of the declared relations"},
       {4, "no stored degenerate geometry, which the listing needs"},
-      {5, "motions that break the declared relations stored as the answer"}};
+      {5, "motions that break the declared relations stored as the answer"},
+      {6, "doubtful results decided on one realisation, without a vote over realisations"}};
   for (const auto& [version, what] : older_versions) {
     {
       Database db(older);
@@ -279,7 +280,7 @@ TEST(CatalogueWriter, RefusesFilesThatAreNotCatalogues) {
     const std::string refused =
         ErrorMessage([&] { CatalogueWriter writer(older, Options(true)); });
     EXPECT_NE(refused.find(fmt::format("has catalogue schema version {} ({}); this program reads "
-                                       "version 6: rebuild it with `pocsynth enumerate",
+                                       "version 7: rebuild it with `pocsynth enumerate",
                                        version, what)),
               std::string::npos)
         << refused;

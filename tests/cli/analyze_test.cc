@@ -137,6 +137,28 @@ TEST(AnalyzeVerify, HumanReportSaysTheEnginesAgree) {
   EXPECT_NE(result.out.find("Engines agree."), std::string::npos) << result.out;
 }
 
+// A row whose first realisations disagree (v6 row 874019 of the 5-joint
+// catalogue): the vote over realisations decides it, and analyze says so.
+TEST(AnalyzeVerify, SaysWhenAVoteOverRealisationsDecided) {
+  const std::string row = "--mechanism " + testing::ShellQuote(
+      "3-P_|_R||R-R||R; 1_|_4, base coplanar, platform orthogonal") + " --verify";
+  const auto json = AnalyzeJson(row);
+  EXPECT_EQ(json["realisation_vote"]["poc"]["samples"], 7);
+  EXPECT_EQ(json["realisation_vote"]["numeric"]["samples"], 7);
+  EXPECT_GT(2 * json["realisation_vote"]["numeric"]["agreeing"].get<int>(), 7);
+  EXPECT_EQ(json["numeric"]["agrees"], true);
+  const auto text = testing::RunPocsynth("analyze " + row);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("Realisations: the first ones left the result in doubt, a vote over 7 "
+                          "decided it"),
+            std::string::npos)
+      << text.out;
+  // An agreeing regular result needs none: samples 1, no line.
+  const auto tsai = AnalyzeJson("--leg " + testing::ShellQuote("R*R*R") +
+                                " --legs 3 --base concurrent --platform concurrent --verify");
+  EXPECT_EQ(tsai["realisation_vote"]["poc"]["samples"], 1);
+}
+
 }  // namespace
 }  // namespace pocsynth
 

@@ -307,7 +307,7 @@ TEST_F(CatalogueFaultsTest, DamagedOrForeignFilesAreRefusedByNameAndLeftUntouche
   // A version 1 catalogue (first-order results) is refused by every command
   // with the way to rebuild it.
   files.push_back({"version.db", ReadBytes(Path("version.db")),
-                   "schema version 1 (first-order mobility); this program reads version 6: "
+                   "schema version 1 (first-order mobility); this program reads version 7: "
                    "rebuild it with `pocsynth enumerate"});
 
   for (const BadFile& file : files) {

@@ -11,6 +11,7 @@
 // stored DOF, t and r must be the check's.
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -245,12 +246,17 @@ MatrixXd Kernel(const MatrixXd& j, double tolerance) {
 }
 
 // Gauss-Newton with minimum-norm steps onto the residual's zeros.
-bool Project(const DeclaredSystem& system, VectorXd& q) {
-  for (int i = 0; i < 60; ++i) {
+// Each step is at most `max_step` long, so that a step at a nearly singular
+// Jacobian does not jump to another branch far from the sample; convergence
+// towards a shaky point is linear, hence the many iterations.
+bool Project(const DeclaredSystem& system, VectorXd& q, double max_step) {
+  for (int i = 0; i < 200; ++i) {
     const VectorXd f = system.Residual(q);
     if (f.norm() < 1e-11) return true;  // also where there is no equation
     const MatrixXd j = system.Jacobian(q);
-    q -= j.completeOrthogonalDecomposition().solve(f);
+    VectorXd step = j.completeOrthogonalDecomposition().solve(f);
+    if (step.norm() > max_step) step *= max_step / step.norm();
+    q -= step;
   }
   return system.Residual(q).norm() < 1e-9;
 }
@@ -260,9 +266,13 @@ struct Motion {
   int t = 0;
   int r = 0;
   bool decided = true;
+  std::string why;  ///< what left it undecided
 };
 
-Motion CheckMotion(const Mechanism& mechanism, const Realisation& geometry, std::uint64_t seed) {
+// `scale` shrinks both radii (a sample too far out for the projection to
+// come back to the motion).
+Motion CheckMotion(const Mechanism& mechanism, const Realisation& geometry, std::uint64_t seed,
+                   double scale = 1.0) {
   const DeclaredSystem system(mechanism, geometry);
   const int n = system.joints();
   const VectorXd zero = VectorXd::Zero(n);
@@ -278,15 +288,16 @@ Motion CheckMotion(const Mechanism& mechanism, const Realisation& geometry, std:
     for (Eigen::Index k = 0; k < g.size(); ++k) g(k) = normal(rng);
     directions.push_back((kernel * g).normalized());
   }
-  const double radii[2] = {0.02, 0.005};
+  const double radii[2] = {0.02 * scale, 0.005 * scale};
   MatrixXd displaced[2];
   VectorXd farthest;
   for (int r = 0; r < 2; ++r) {
     displaced[r] = MatrixXd(n, samples);
     for (int i = 0; i < samples; ++i) {
       VectorXd q = radii[r] * directions[i];
-      if (!Project(system, q)) {
+      if (!Project(system, q, 0.5 * radii[r])) {
         out.decided = false;
+        out.why = "a sample does not project";
         return out;
       }
       displaced[r].col(i) = q / radii[r];
@@ -299,7 +310,11 @@ Motion CheckMotion(const Mechanism& mechanism, const Realisation& geometry, std:
   for (Eigen::Index i = 0; i < small.size(); ++i) {
     if (small(i) < 0.05) continue;
     ++tangent;
-    if (large(i) > 2 * small(i) || small(i) > 2 * large(i)) out.decided = false;
+    if (large(i) > 2 * small(i) || small(i) > 2 * large(i)) {
+      out.decided = false;
+      out.why = fmt::format("singular value {} at radius {}, {} at {}", small(i), radii[1],
+                            large(i), radii[0]);
+    }
   }
   if (farthest.norm() < 1e-2 * radii[0]) tangent = 0;  // every sample came back
   // At the farthest sample, a generic point of the largest motion reached.
@@ -377,19 +392,26 @@ TEST(DeclaredMotionCheck, AgreesWithTheCatalogueRowsOfTheDeclaredTopology) {
       // The mechanism as the engine analyses it: with the relations its legs
       // and arrangements force (the mechanism-level closure), which are
       // part of the declared topology's statement, not of the check.
-      Mechanism m(ParseMechanismNotation(notation));
-      Realisation geometry = RealiseGeometry(m, 7);
-      AddForcedRelations(m, geometry, 7);
       // A sample that does not project, or a singular value between the
-      // scales, is the check's own doubt: other sampled directions decide.
+      // scales, is the check's own doubt: other sampled directions decide,
+      // then other realisations (a generic property holds on almost all).
       Motion got;
-      for (std::uint64_t seed : {3, 5, 9, 17}) {
-        got = CheckMotion(m, geometry, seed);
+      for (std::uint64_t realisation : {7, 13, 19}) {
+        Mechanism m(ParseMechanismNotation(notation));
+        Realisation geometry = RealiseGeometry(m, realisation);
+        AddForcedRelations(m, geometry, realisation);
+        for (double scale : {1.0, 0.2, 0.04}) {
+          for (std::uint64_t seed : {3, 5, 9, 17}) {
+            got = CheckMotion(m, geometry, seed, scale);
+            if (got.decided) break;
+          }
+          if (got.decided) break;
+        }
         if (got.decided) break;
       }
       if (!got.decided) {
         ++undecided;
-        std::printf("  the check could not decide: %s\n", notation.c_str());
+        std::printf("  the check could not decide: %s (%s)\n", notation.c_str(), got.why.c_str());
         continue;
       }
       ++checked;
@@ -400,10 +422,10 @@ TEST(DeclaredMotionCheck, AgreesWithTheCatalogueRowsOfTheDeclaredTopology) {
   }
   std::printf("declared motion check: %d rows decided by the check, %d not\n", checked,
               undecided);
-  // The check's own samples may fail to project or stay unclear: 6 of the
-  // 200 rows of the 4-joint catalogue (2026-12-22), never more than a few
-  // (30 of the 5-joint catalogue's, README: this bound is the 4-joint one).
-  EXPECT_LE(undecided, 10);
+  // The check decides every sampled row itself (200 of 200 on the 4- and
+  // the 5-joint catalogue, 2026-12-22, with the smaller radii and the other
+  // realisations above; 194 and 170 before them).
+  EXPECT_EQ(undecided, 0);
   std::filesystem::remove_all(dir);
 }
 
