@@ -135,14 +135,17 @@ void AddMotionTerms(const Filter& filter, Terms& terms) {
 }
 
 /// The default listing (engine::MechanismSummary::Listing; the view's
-/// hidden_reason IS NULL): finite dof > 0, and no bit of the undecided
-/// flag, the mobility class or the degeneracy kinds set.
+/// hidden_reason IS NULL): finite dof > 0, a generic geometry (POC status
+/// not undecided-geometry), and no bit of the undecided flag, the mobility
+/// class or the degeneracy kinds set.
 std::string ListedSql() {
   namespace bits = motion_bits;
   const std::int64_t unlisted_bits = bits::kClass.Put(bits::kClass.Mask()) |
                                      bits::kUndecided.Put(1) |
                                      bits::kDegeneracy.Put(bits::kDegeneracy.Mask());
-  return fmt::format("{} > 0 AND (motion & {}) = 0", CodeSql(code_bits::kDof), unlisted_bits);
+  return fmt::format("{} > 0 AND {} <> {} AND (motion & {}) = 0", CodeSql(code_bits::kDof),
+                     CodeSql(code_bits::kStatus),
+                     static_cast<int>(engine::PocStatus::kUndecidedGeometry), unlisted_bits);
 }
 
 // The finite motion's class, the actuation, overconstraints and presets.

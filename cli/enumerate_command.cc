@@ -191,7 +191,8 @@ void PrintSummary(const EnumerateOptions& options, const enumerate::JobLegs& leg
               static_cast<unsigned long long>(summary.undecided_geometry),
               static_cast<unsigned long long>(summary.relations_not_kept));
   std::printf("this run by the default listing: %llu listed (their declared relations kept by "
-              "a motion, mobile, decided, regular, free of degenerate geometry)\n",
+              "a motion, mobile, of a generic geometry, decided, regular, free of degenerate "
+              "geometry)\n",
               static_cast<unsigned long long>(summary.listed));
   std::printf("this run by actuation: %llu with a valid scheme of motors, %llu of them with "
               "the best on the base, %llu undecided (a shaky or singular configuration, or an "

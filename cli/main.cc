@@ -128,7 +128,8 @@ void AddQueryFilterOptions(CLI::App& command, cli::QueryOptions& query) {
   command.add_option("--platform", query.platform, "platform preset (empty: any)");
   command.add_flag("--all", query.all,
                       "every stored row (default: the listed rows: their declared relations kept by a "
-                      "motion, mobile, decided, regular, free of degenerate geometry; query --csv and "
+                      "motion, mobile, of a generic geometry, decided, regular, free of degenerate "
+                      "geometry; query --csv and "
                       "--json say listed and hidden_reason per row)");
   command.add_flag("--pure", query.pure,
                       "only rows whose platform motion is a displacement subgroup (pure)");

@@ -292,11 +292,13 @@ SELECT id, leg_ref,
   -- id k); NULL when not looked for (rigid rows).
   CASE WHEN (motion >> 18) & 1 THEN (motion >> 19) & 15 END AS degeneracy,
   -- The default listing of `pocsynth query`: a declared topology that some
-  -- motion keeps, mobile (finite dof > 0), decided, regular, free of
+  -- motion keeps, mobile (finite dof > 0), of a generic geometry (status not
+  -- undecided-geometry, v7), decided, regular, free of
   -- degenerate geometry; hidden_reason is the first of these that fails
   -- (engine::MechanismSummary::Listing).
   CASE WHEN (motion >> 25) & 1 THEN 'relations-not-kept'
        WHEN (code >> 13) & 31 = 0 THEN 'rigid'
+       WHEN (code >> 24) & 3 = 2 THEN 'undecided-geometry'
        WHEN (motion >> 23) & 1 THEN 'undecided'
        WHEN motion & 3 <> 0 THEN 'not-regular'
        WHEN (motion >> 19) & 15 <> 0 THEN 'degenerate'

@@ -10,6 +10,7 @@ const char* HiddenReasonName(HiddenReason reason) {
     case HiddenReason::kListed: return "listed";
     case HiddenReason::kRelationsNotKept: return "relations-not-kept";
     case HiddenReason::kRigid: return "rigid";
+    case HiddenReason::kUndecidedGeometry: return "undecided-geometry";
     case HiddenReason::kUndecided: return "undecided";
     case HiddenReason::kNotRegular: return "not-regular";
     case HiddenReason::kDegenerate: return "degenerate";
@@ -28,6 +29,7 @@ HiddenReason MechanismSummary::Listing() const {
   // that one would build.
   if (!mobility.keeps_relations) return HiddenReason::kRelationsNotKept;
   if (dof == 0) return HiddenReason::kRigid;
+  if (status == PocStatus::kUndecidedGeometry) return HiddenReason::kUndecidedGeometry;
   if (!mobility.decided) return HiddenReason::kUndecided;
   if (mobility.mobility_class != MobilityClass::kRegular) return HiddenReason::kNotRegular;
   if (degeneracy && degeneracy->any()) return HiddenReason::kDegenerate;

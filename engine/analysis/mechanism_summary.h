@@ -87,12 +87,15 @@ enum class HiddenReason : std::uint8_t {
   /// moves: the declared topology is rigid and the row is no type.
   kRelationsNotKept,
   kRigid,        ///< finite DOF 0
+  /// The relations fix no generic geometry (POC status undecided-geometry):
+  /// the figures are of a special realisation, verified by nothing.
+  kUndecidedGeometry,
   kUndecided,    ///< the finite analysis could not decide
   kNotRegular,   ///< a shaky or singular reference configuration
   kDegenerate,   ///< degenerate geometry (coaxial joints, idle joints, ...)
 };
-/// "listed", "relations-not-kept", "rigid", "undecided", "not-regular",
-/// "degenerate": the view's
+/// "listed", "relations-not-kept", "rigid", "undecided-geometry", "undecided",
+/// "not-regular", "degenerate": the view's
 /// hidden_reason (NULL for listed) and the JSON's.
 const char* HiddenReasonName(HiddenReason reason);
 

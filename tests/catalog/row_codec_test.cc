@@ -308,7 +308,8 @@ TEST(CatalogRowCodec, UndecidedFiniteMobilityAndModesRoundTripAndTheViewShowsThe
 }
 
 TEST(CatalogRowCodec, DegeneracyRoundTripsAndTheViewListsAsTheSummaryDoes) {
-  // Every combination of the fields the listing reads: dof 0 or not, decided,
+  // Every combination of the fields the listing reads: dof 0 or not, the POC
+  // status (a generic geometry or undecided-geometry), decided,
   // the three classes, degeneracy not looked for, none, or each mask. The
   // view's listed and hidden_reason must be engine::MechanismSummary::
   // Listing's, and its degeneracy the kind names of the mask.
@@ -322,11 +323,13 @@ TEST(CatalogRowCodec, DegeneracyRoundTripsAndTheViewListsAsTheSummaryDoes) {
   int id = 0;
   int listed = 0;
   for (int dof : {0, 2}) {
+   for (PocStatus status : {PocStatus::kDecided, PocStatus::kUndecidedGeometry}) {
     for (bool decided : {true, false}) {
       for (int mobility_class = 0; mobility_class < 3; ++mobility_class) {
         for (int kinds = -1; kinds < 16; ++kinds) {
           MechanismRow row = RandomRow(random);
           row.dof = dof;
+          row.status = status;
           row.mobility.instantaneous_dof = std::max(dof, row.mobility.instantaneous_dof);
           row.mobility.decided = decided;
           row.mobility.mobility_class = static_cast<MobilityClass>(mobility_class);
@@ -358,8 +361,10 @@ TEST(CatalogRowCodec, DegeneracyRoundTripsAndTheViewListsAsTheSummaryDoes) {
         }
       }
     }
+   }
   }
-  // Listed: dof 2, decided, regular, and degeneracy not looked for or none.
+  // Listed: dof 2, a generic geometry, decided, regular, and degeneracy not
+  // looked for or none.
   EXPECT_EQ(listed, 2);
 }
 
