@@ -13,7 +13,8 @@ namespace pocsynth::catalog {
 MotionType ParseMotionLabel(std::string_view label) {
   const auto fail = [&]() -> MotionType {
     throw Error(fmt::format(
-        "bad POC label '{}': expected <t>T<r>R with t, r in 0..3, such as 3T, 3R, 1T2R or 0",
+        "bad POC label '{}': expected <t>T<r>R (or <r>R<t>T) with t, r in 0..3, such as 3T, "
+        "3R, 1T2R, 2R1T or 0",
         label));
   };
   if (label == "0") return {};
@@ -25,7 +26,8 @@ MotionType ParseMotionLabel(std::string_view label) {
     if (i + 1 >= label.size() || label[i] < '0' || label[i] > '3') return fail();
     const int count = label[i] - '0';
     const char kind = static_cast<char>(std::toupper(static_cast<unsigned char>(label[i + 1])));
-    if (kind == 'T' && !seen_t && !seen_r) {
+    // Either order: the literature writes 2R1T as often as 1T2R.
+    if (kind == 'T' && !seen_t) {
       motion.t = count;
       seen_t = true;
     } else if (kind == 'R' && !seen_r) {

@@ -12,8 +12,9 @@ struct MotionType {
   friend bool operator==(const MotionType&, const MotionType&) = default;
 };
 
-/// Parses "3T", "3R", "1T2R", "3T1R", "0" (also "0T3R" style and lower
-/// case). Throws Error ("bad POC label 'x': ...") for anything else.
+/// Parses "3T", "3R", "1T2R", "3T1R", "0" (also "0T3R" style, lower case,
+/// and rotations first: "2R1T", the literature's other order). Throws Error
+/// ("bad POC label 'x': ...") for anything else.
 MotionType ParseMotionLabel(std::string_view label);
 
 /// "<t>T<r>R" with a zero part left out, "0" when both are zero

@@ -18,6 +18,7 @@
 #include "catalog/catalogue_reader.h"
 #include "cli/actuation_report.h"
 #include "cli/analysis_report.h"
+#include "cli/drawing_caption.h"
 #include "cli/degenerate_report.h"
 #include "cli/mechanism_input.h"
 #include "engine/analysis/mechanism_analysis.h"
@@ -56,6 +57,7 @@ std::string VoteText(const engine::MechanismAnalysis& analysis) {
 int RunAnalyze(const AnalyzeOptions& options) {
   ResolvedMechanism resolved = ResolveMechanism(options.input, "analyze");
   const std::optional<catalog::CatalogueEntry>& row = resolved.row;
+  const engine::NamedMechanism* resolved_named = resolved.named;
   const engine::Mechanism mechanism(std::move(resolved.spec));
   // Bad driven joints are refused before any analysis runs.
   std::optional<engine::DrivenJoints> driven;
@@ -83,6 +85,11 @@ int RunAnalyze(const AnalyzeOptions& options) {
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["forced_relations"] = analysis.forced_relations;
+    if (resolved_named != nullptr) {
+      out["named"] = {{"name", resolved_named->name},
+                      {"literature_notation", resolved_named->literature_notation},
+                      {"file", "examples/" + resolved_named->file}};
+    }
     out["realisation_vote"] = {
         {"poc", VoteJson(analysis.poc_vote)},
         {"numeric", analysis.numeric ? VoteJson(analysis.numeric_vote) : nlohmann::json()}};
@@ -98,7 +105,16 @@ int RunAnalyze(const AnalyzeOptions& options) {
     std::cout << out.dump(2) << "\n";
     return 0;
   }
-  std::string text = ReportText(mechanism, poc, verified);
+  std::string text;
+  if (resolved_named != nullptr) {
+    // An arrangement matrix has no notation yet: the file says it.
+    const std::string ours = NotationOf(mechanism);
+    text += fmt::format("Literature notation: {}; ours: {} (examples/{})\n",
+                        resolved_named->literature_notation,
+                        ours.empty() ? "its legs with the file's arrangement matrices" : ours,
+                        resolved_named->file);
+  }
+  text += ReportText(mechanism, poc, verified);
   if (!analysis.forced_relations.empty()) {
     text += fmt::format(
         "Forced relations (the legs and arrangements together; analysed with them): {}\n",

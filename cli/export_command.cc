@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/count_text.h"
 #include "cli/drawing_caption.h"
 #include "draw/mechanism_geometry.h"
 #include "engine/analysis/mechanism_analysis.h"
@@ -36,8 +37,9 @@ int RunExport(const ExportOptions& options) {
   file << xml;
   file.close();
   if (!file) throw Error(fmt::format("export: {}: cannot write the file", options.out));
-  std::cout << fmt::format("{}: {} joints, {} legs, {} -> {}\n", NotationOf(mechanism),
-                           mechanism.total_joints(), mechanism.leg_count(),
+  std::cout << fmt::format("{}: {}, {}, {} -> {}\n", NotationOf(mechanism),
+                           CountText(mechanism.total_joints(), "joint"),
+                           CountText(mechanism.leg_count(), "leg"),
                            mjcf_options.actuated.empty()
                                ? std::string("no actuators (no valid actuation scheme)")
                                : "motors on " + engine::DrivenJointsText(mjcf_options.actuated),

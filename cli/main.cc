@@ -172,11 +172,14 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   cli::AddMechanismInputOptions(*c.draw_cmd, c.draw.input);
   c.draw_cmd->add_option("-o,--output", c.draw.out, "the SVG file to write");
   c.draw_cmd->add_flag("--animate", c.draw.animate, "move the platform along its finite motion");
+  Examples(c.draw_cmd, {"pocsynth draw --mechanism Tricept -o tricept.svg",
+                        "pocsynth draw --db catalogue.db --id 8924 --animate -o row.svg"});
 
   c.export_cmd = app.add_subcommand("export", "a simulator model of the mechanism");
   cli::AddMechanismInputOptions(*c.export_cmd, c.export_options.input);
   c.export_cmd->add_option("-o,--output", c.export_options.out, "the model file to write");
   c.export_cmd->add_flag("--mjcf", c.export_options.mjcf, "MuJoCo MJCF XML");
+  Example(c.export_cmd, "pocsynth export --mjcf examples/3-rps-hunt.json -o 3-rps.xml");
 
   c.report_cmd =
       app.add_subcommand("report", "an offline HTML page of a query's rows with drawings");
@@ -185,6 +188,8 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   c.report_cmd->add_option("--limit", c.report.query.limit, "at most this many rows (default 20)");
   c.report_cmd->add_option("-o,--output", c.report.out, "the HTML file to write");
   c.report_cmd->add_flag("--animate", c.report.animate, "animated drawings");
+  Example(c.report_cmd,
+          "pocsynth report --db catalogue.db --poc 3T --legs 3 --limit 10 -o 3t.html");
 
 }
 

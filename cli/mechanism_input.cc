@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "catalog/catalogue_reader.h"
 #include "catalog/entry_mechanism.h"
@@ -35,6 +36,36 @@ engine::MechanismSpec SpecOfNotation(const std::string& notation, const std::str
   engine::MechanismSpec spec = engine::ParseMechanismNotation(notation);
   spec.name = name;
   return spec;
+}
+
+// --mechanism: a notation as query prints it or, where the text is none, a
+// literature mechanism's name ("Tricept", "3-UPU"; engine/notation/
+// named_mechanisms.h). A text that is neither says both.
+void FromNotationOrName(const std::string& notation, const std::string& name,
+                        ResolvedMechanism& out) {
+  try {
+    out.spec = SpecOfNotation(notation, name);
+    return;
+  } catch (const InvalidMechanism& error) {
+    const std::vector<const engine::NamedMechanism*> found =
+        engine::FindNamedMechanisms(notation);
+    if (found.empty()) {
+      throw InvalidMechanism(fmt::format(
+          "{} (nor is '{}' the name of a mechanism of examples/, such as Tricept, Exechon, "
+          "3-UPU, 3-RPS, Agile Eye or Gough-Stewart)",
+          error.what(), notation));
+    }
+    if (found.size() > 1) {
+      std::vector<std::string> names;
+      for (const engine::NamedMechanism* named : found) names.push_back(named->name);
+      throw InvalidMechanism(fmt::format("--mechanism '{}' names {} mechanisms of examples/: {}; "
+                                         "give one of these names",
+                                         notation, found.size(), fmt::join(names, "; ")));
+    }
+    out.named = found.front();
+    out.spec = out.named->spec;
+    out.spec.name = out.named->name;
+  }
 }
 
 ResolvedMechanism FromCatalogue(const MechanismInput& input, const std::string& command,
@@ -96,7 +127,9 @@ void AddMechanismInputOptions(CLI::App& command, MechanismInput& input) {
   command.add_option("--platform", input.platform, "platform arrangement: preset or matrix JSON");
   command.add_option("--name", input.name, "name shown in the caption");
   command.add_option("--mechanism", input.notation,
-                     "a mechanism as query prints it: \"3-R||R||R||P, base coplanar\"");
+                     "a mechanism as query prints it: \"3-R||R||R||P, base coplanar\", or the "
+                     "name of a literature mechanism of examples/: Tricept, Exechon, 3-UPU, "
+                     "\"Agile Eye\", ...");
   command.add_option("--db", input.db, "catalogue file, with --id");
   command.add_option("--id", input.id, "catalogue row id, with --db");
 }
@@ -117,8 +150,8 @@ ResolvedMechanism ResolveMechanism(const MechanismInput& input, const std::strin
   if (!input.file.empty()) {
     out.spec = engine::ReadMechanismFile(input.file);
   } else if (!input.notation.empty()) {
-    out.spec = SpecOfNotation(input.notation,
-                              name == SpecName::kNotation ? input.notation : input.name);
+    FromNotationOrName(input.notation,
+                       name == SpecName::kNotation ? input.notation : input.name, out);
   } else {
     out.spec = FromLegs(input, command, name);
   }

@@ -12,6 +12,7 @@
 
 #include "catalog/catalogue_rows.h"
 #include "engine/model/topology.h"
+#include "engine/notation/named_mechanisms.h"
 
 namespace pocsynth::cli {
 
@@ -36,6 +37,9 @@ struct ResolvedMechanism {
   /// Set for --db X --id N: the row, read by id (its spec is
   /// catalog::SpecOfEntry's, named "catalogue row N").
   std::optional<catalog::CatalogueEntry> row;
+  /// Set for --mechanism NAME: the literature mechanism of examples/ it
+  /// names (its spec is the example file's, named by its published name).
+  const engine::NamedMechanism* named = nullptr;
 };
 
 /// What a resolved spec is named where the input gives no name of its own:

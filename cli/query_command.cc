@@ -16,6 +16,7 @@
 #include "catalog/catalogue_reader.h"
 #include "catalog/motion_label.h"
 #include "cli/analysis_report.h"
+#include "cli/count_text.h"
 #include "cli/enumerate_command.h"
 #include "engine/error.h"
 #include "engine/analysis/actuation.h"
@@ -279,8 +280,8 @@ int RunTypes(catalog::CatalogueReader& reader, const catalog::Filter& filter,
       std::cout << fmt::format("{:>6} x {}\n", type.count, TextRow(type.representative));
       rows += type.count;
     }
-    std::cout << fmt::format("{} types ({} mechanisms; the id is the first of each type)\n",
-                             types.size(), rows);
+    std::cout << fmt::format("{} ({}; the id is the first of each type)\n",
+                             CountText(types.size(), "type"), CountText(rows, "mechanism"));
   }
   return 0;
 }
@@ -318,7 +319,7 @@ int RunQuery(const QueryOptions& options) {
     std::cout << TextRow(e) << "\n";
     ++count;
   });
-  std::cout << fmt::format("{} mechanisms{}\n", count,
+  std::cout << fmt::format("{}{}\n", CountText(count, "mechanism"),
                            options.all ? "" : " (mobile, regular, free of degenerate geometry; "
                                               "--all shows every stored row)");
   return 0;

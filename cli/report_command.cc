@@ -12,6 +12,7 @@
 #include "catalog/catalogue_reader.h"
 #include "catalog/entry_mechanism.h"
 #include "catalog/motion_label.h"
+#include "cli/count_text.h"
 #include "cli/draw_command.h"
 #include "cli/enumerate_command.h"
 #include "cli/mechanism_input.h"
@@ -83,7 +84,7 @@ int RunReport(const ReportOptions& options) {
   file << draw::HtmlReport("pocsynth catalogue: " + query_options.db, query, rows);
   file.close();
   if (!file) throw Error(fmt::format("report: {}: cannot write the file", options.out));
-  std::cout << fmt::format("{} mechanisms -> {}\n", rows.size(), options.out);
+  std::cout << fmt::format("{} -> {}\n", CountText(rows.size(), "mechanism"), options.out);
   return 0;
 }
 

@@ -13,6 +13,22 @@
 #   analysis/     what combines the routes: engine agreement, actuation,
 #                 degenerate geometry, the one analysis sequence and the
 #                 summary a catalogue row stores
+# The files of examples/ are embedded, so that `--mechanism NAME` finds the
+# literature mechanisms wherever the program runs; editing one re-runs the
+# configure step.
+file(GLOB POCSYNTH_EXAMPLE_JSON CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.json)
+list(SORT POCSYNTH_EXAMPLE_JSON)
+set(POCSYNTH_EXAMPLE_FILES "")
+foreach(example ${POCSYNTH_EXAMPLE_JSON})
+  get_filename_component(example_name ${example} NAME)
+  file(READ ${example} example_text)
+  string(APPEND POCSYNTH_EXAMPLE_FILES
+    "    {\"${example_name}\", R\"pocsynth_example(${example_text})pocsynth_example\"},\n")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${POCSYNTH_EXAMPLE_JSON})
+configure_file(notation/example_files.h.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/engine/notation/example_files.h @ONLY)
+
 add_library(pocsynth_engine
   model/topology.cc
   model/closure.cc
@@ -23,6 +39,7 @@ add_library(pocsynth_engine
   notation/mechanism_json.cc
   notation/json_limits.cc
   notation/mechanism_notation.cc
+  notation/named_mechanisms.cc
   realisation/direction_realisation.cc
   realisation/geometric_realisation.cc
   realisation/forced_relations.cc
@@ -46,7 +63,8 @@ add_library(pocsynth_engine
   analysis/mechanism_summary.cc
   analysis/mechanism_analysis.cc
 )
-target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(pocsynth_engine PUBLIC ${PROJECT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_features(pocsynth_engine PUBLIC cxx_std_20)
 target_link_libraries(pocsynth_engine
   PUBLIC Eigen3::Eigen fmt::fmt

@@ -23,7 +23,10 @@ constexpr double kGuideHalf = 0.12;
 // Shorter segments get no capsule (MuJoCo refuses a zero-length fromto).
 constexpr double kMinSegment = 1e-6;
 
-std::string V(const Vector3& v) { return fmt::format("{:.9g} {:.9g} {:.9g}", v.x(), v.y(), v.z()); }
+// The shortest text that reads back to the same double: a 9-digit rounding
+// moved an overconstrained model's axes enough that its smallest constraint
+// singular value came out 1.5e-10, and a 1e-9 rank test found a false DOF.
+std::string V(const Vector3& v) { return fmt::format("{} {} {}", v.x(), v.y(), v.z()); }
 
 std::string Rgba(int leg) {
   // The drawing's leg colour, "#RRGGBB" to MJCF's "r g b a".

@@ -16,6 +16,10 @@ TEST(CatalogMotionLabel, ParsesTheContractLabels) {
   EXPECT_EQ(ParseMotionLabel("0"), (MotionType{0, 0}));
   EXPECT_EQ(ParseMotionLabel("2t1r"), (MotionType{2, 1}));
   EXPECT_EQ(ParseMotionLabel("0T3R"), (MotionType{0, 3}));
+  // The literature's other order (issue 26: 2R1T as often as 1T2R).
+  EXPECT_EQ(ParseMotionLabel("2R1T"), (MotionType{1, 2}));
+  EXPECT_EQ(ParseMotionLabel("1R3T"), (MotionType{3, 1}));
+  EXPECT_EQ(ParseMotionLabel("2r1t"), (MotionType{1, 2}));
 }
 
 TEST(CatalogMotionLabel, RoundTripsEveryMotion) {
@@ -29,7 +33,7 @@ TEST(CatalogMotionLabel, RoundTripsEveryMotion) {
 }
 
 TEST(CatalogMotionLabel, RejectsMalformedLabels) {
-  for (const char* bad : {"", "T", "4T", "3", "3X", "1R2T", "3T3T", "3T1R1R", "-1T", "3T "}) {
+  for (const char* bad : {"", "T", "4T", "3", "3X", "1R2R", "3T3T", "3T1R1R", "1R2T1T", "-1T", "3T "}) {
     EXPECT_THROW(ParseMotionLabel(bad), Error) << bad;
   }
   try {

@@ -137,6 +137,33 @@ TEST(AnalyzeVerify, HumanReportSaysTheEnginesAgree) {
   EXPECT_NE(result.out.find("Engines agree."), std::string::npos) << result.out;
 }
 
+// A literature name instead of a notation (issue 26): the example file's
+// mechanism, its literature notation printed beside ours.
+TEST(AnalyzeCommand, ANameOfExamplesIsTheLiteratureMechanism) {
+  const auto json = AnalyzeJson("--mechanism 3-UPU");
+  EXPECT_EQ(json["name"], "Tsai 3-UPU translational");
+  EXPECT_EQ(json["named"]["literature_notation"], "3-UPU");
+  EXPECT_EQ(json["dof"], 3);
+  EXPECT_EQ(json["poc"]["label"], "3T");
+  const auto text = testing::RunPocsynth("analyze --mechanism Tricept");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("Literature notation: 3-UPS + UP; ours: "), std::string::npos)
+      << text.out;
+  // A short name of several: refused, naming them.
+  const auto several = testing::RunPocsynth("analyze --mechanism 3-RRR");
+  EXPECT_EQ(several.status, 2);
+  EXPECT_NE(several.err.find("names 4 mechanisms of examples/: Planar 3-RRR; Spherical 3-RRR"),
+            std::string::npos)
+      << several.err;
+  // Neither a notation nor a name: both said, on one line.
+  const auto neither = testing::RunPocsynth("analyze --mechanism 3-XYZ");
+  EXPECT_EQ(neither.status, 2);
+  EXPECT_NE(neither.err.find("unknown joint letter 'X' (nor is '3-XYZ' the name of a mechanism"),
+            std::string::npos)
+      << neither.err;
+  EXPECT_EQ(std::count(neither.err.begin(), neither.err.end(), '\n'), 1);
+}
+
 // A row whose first realisations disagree (v6 row 874019 of the 5-joint
 // catalogue): the vote over realisations decides it, and analyze says so.
 TEST(AnalyzeVerify, SaysWhenAVoteOverRealisationsDecided) {

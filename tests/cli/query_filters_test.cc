@@ -494,6 +494,16 @@ TEST_F(QueryFiltersTest, QueryAndAnalyzeUseTheSameVerdictWords) {
 
 // One listing: `report` takes query's filters and shows exactly its rows, in
 // its order, for the same arguments (the page's header is that query).
+TEST_F(QueryFiltersTest, RotationsFirstLabelsListTheSameRows) {
+  // The literature writes 2R1T as often as 1T2R (issue 26).
+  for (const auto& [ours, theirs] : {std::pair{"1T2R", "2R1T"}, std::pair{"3T1R", "1R3T"},
+                                     std::pair{"2T1R", "1R2T"}}) {
+    const auto rows = Ids(Query(std::string("--poc ") + ours + " --all"));
+    EXPECT_FALSE(rows.empty()) << ours;
+    EXPECT_EQ(Ids(Query(std::string("--poc ") + theirs + " --all")), rows) << theirs;
+  }
+}
+
 TEST_F(QueryFiltersTest, ReportListsExactlyTheRowsOfQuery) {
   const std::string out = (*dir_ / "report.html").string();
   for (const std::string args :

@@ -330,9 +330,14 @@ Motion CheckMotion(const Mechanism& mechanism, const Realisation& geometry, std:
 // Expected values by hand (tests/engine/screw_check_test.cc derives them):
 // the check itself, before it judges the engine.
 TEST(DeclaredMotionCheck, GivesTheHandValues) {
+  struct Expected {
+    int dof;
+    int t;
+    int r;
+  };
   struct Case {
     const char* notation;
-    Motion expected;
+    Expected expected;
   };
   for (const Case& c : {Case{"R-R-R; 1||3", {2, 1, 1}}, Case{"R_|_R_|_P", {3, 1, 2}},
                         Case{"3-R||R||R, base parallel, platform parallel", {3, 2, 1}},
