@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -11,6 +12,7 @@
 #include <map>
 #include <regex>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <tuple>
 
@@ -29,6 +31,7 @@
 #include "engine/notation/chain_notation.h"
 #include "enumerate/job_legs.h"
 #include "enumerate/mechanism_source.h"
+#include "enumerate/progress_estimate.h"
 #include "enumerate/pipeline.h"
 #include "enumerate/shard_plan.h"
 
@@ -40,12 +43,24 @@ std::atomic<bool> g_interrupted{false};
 
 extern "C" void OnInterrupt(int) { g_interrupted.store(true); }
 
-// Count, rate and ETA on stderr when it is a terminal, at most twice a second.
+// Count, rate and ETA on stderr when it is a terminal, at most twice a second;
+// the job's size first. The ETA weighs the items by their cost
+// (enumerate::ProgressEstimate), not their count.
 class Progress {
  public:
-  Progress(std::uint64_t total, std::uint64_t already)
-      : total_(total), already_(already), terminal_(::isatty(2) == 1),
-        start_(std::chrono::steady_clock::now()) {}
+  Progress(const enumerate::MechanismSource& source, std::uint64_t begin, std::uint64_t end,
+           std::uint64_t from)
+      : total_(end - begin), already_(std::max(from, begin) - begin),
+        terminal_(::isatty(2) == 1), start_(std::chrono::steady_clock::now()),
+        estimate_(terminal_ ? std::optional<enumerate::ProgressEstimate>(
+                                  std::in_place, source, begin, end, from)
+                            : std::nullopt) {
+    if (terminal_) {
+      std::fprintf(stderr, "job: %llu candidates (%llu left)\n",
+                   static_cast<unsigned long long>(total_),
+                   static_cast<unsigned long long>(total_ - already_));
+    }
+  }
   void Update(std::uint64_t done) {
     if (!terminal_) return;
     const auto now = std::chrono::steady_clock::now();
@@ -53,10 +68,10 @@ class Progress {
     last_ = now;
     const double seconds = std::chrono::duration<double>(now - start_).count();
     const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0.0;
-    const double left = static_cast<double>(total_ - already_ - done);
     std::fprintf(stderr, "\r%llu / %llu candidates  %.0f/s  ETA %.0f s   ",
                  static_cast<unsigned long long>(already_ + done),
-                 static_cast<unsigned long long>(total_), rate, rate > 0 ? left / rate : 0.0);
+                 static_cast<unsigned long long>(total_), rate,
+                 estimate_->SecondsLeft(done, seconds));
     std::fflush(stderr);
   }
   void Finish() {
@@ -69,6 +84,7 @@ class Progress {
   bool terminal_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_{};
+  std::optional<enumerate::ProgressEstimate> estimate_;  // on a terminal only
 };
 
 }  // namespace
@@ -259,7 +275,7 @@ int Enumerate(const EnumerateOptions& options) {
                                     : options.verify == "mobile" ? RunWhen::kIfMobile
                                                                  : RunWhen::kNever;
   pipeline.stop = &g_interrupted;
-  Progress progress(range.end - range.begin, pipeline.begin - range.begin);
+  Progress progress(*source, range.begin, range.end, pipeline.begin);
   pipeline.progress = [&progress](std::uint64_t done) { progress.Update(done); };
 
   g_interrupted.store(false);
