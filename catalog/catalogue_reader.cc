@@ -181,6 +181,7 @@ void AddEveryLegTerm(const Filter& filter, Terms& terms) {
     leg.Add(PrismaticSql("l") + " <= ?", std::int64_t{*filter.max_leg_prismatic});
   }
   if (filter.leg_type) leg.Add(LettersSql("l") + " = ?", NormalizeLegType(*filter.leg_type));
+  if (filter.leg_matrix) leg.Add("l.matrix = ?", *filter.leg_matrix);
   if (leg.sql.empty()) return;
   std::string every_leg;
   for (std::size_t i = 0; i < leg.sql.size(); ++i) {

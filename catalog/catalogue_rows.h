@@ -116,6 +116,9 @@ struct Filter {
   /// Every leg's joint letters, base to platform, are these ("RRPRR"; see
   /// NormalizeLegType).
   std::optional<std::string> leg_type;
+  /// Every leg is this one: its closed relation matrix as legs.matrix holds
+  /// it (query --name: the legs of a literature mechanism).
+  std::optional<std::string> leg_matrix;
   std::optional<engine::ArrangementPreset> base;      ///< a preset, not kMatrix
   std::optional<engine::ArrangementPreset> platform;  ///< a preset, not kMatrix
   /// Only the rows of the default listing (engine::MechanismSummary::Listing,

@@ -124,6 +124,9 @@ void AddQueryFilterOptions(CLI::App& command, cli::QueryOptions& query) {
   command.add_option("--leg-type", query.leg_type,
                         "every leg's joint letters base to platform, e.g. RRPRR (C, U, S "
                         "read as RP, RR, RRR; empty: any)");
+  command.add_option("--name", query.name,
+                        "the rows with the legs of a literature mechanism of examples/, in any "
+                        "arrangement, e.g. 3-RPS, \"Tsai 3-UPU\" (equal legs only)");
   command.add_option("--base", query.base, "base preset, e.g. coplanar (empty: any)");
   command.add_option("--platform", query.platform, "platform preset (empty: any)");
   command.add_flag("--all", query.all,

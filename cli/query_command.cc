@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <string_view>
 
@@ -23,6 +24,9 @@
 #include "engine/analysis/engine_agreement.h"
 #include "engine/numeric/finite_mobility.h"
 #include "engine/analysis/degenerate_geometry.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/notation/named_mechanisms.h"
 
 namespace pocsynth::cli {
 
@@ -325,6 +329,45 @@ int RunQuery(const QueryOptions& options) {
   return 0;
 }
 
+namespace {
+
+// --name: every leg is the named mechanism's leg, and as many legs. A
+// catalogue of equal legs holds only mechanisms whose legs are all the same.
+void NameFilter(const std::string& name, const std::string& command, catalog::Filter& filter) {
+  const std::vector<const engine::NamedMechanism*> found = engine::FindNamedMechanisms(name);
+  if (found.size() != 1) {
+    std::vector<std::string> names;
+    for (const engine::NamedMechanism* named : found) names.push_back(named->name);
+    throw Error(found.empty()
+                    ? fmt::format("{}: --name '{}': no mechanism of examples/ has that name "
+                                  "(e.g. 3-RPS, Tsai 3-UPU, Agile Eye, Gough-Stewart)",
+                                  command, name)
+                    : fmt::format("{}: --name '{}' names {} mechanisms of examples/: {}; give "
+                                  "one of these names",
+                                  command, name, found.size(), fmt::join(names, "; ")));
+  }
+  const engine::Mechanism mechanism(found.front()->spec);
+  std::vector<std::string> matrices;
+  for (int l = 0; l < mechanism.leg_count(); ++l) {
+    matrices.push_back(
+        nlohmann::json(engine::ClosedMatrix(engine::CloseLeg(mechanism.leg(l)))).dump());
+  }
+  if (std::adjacent_find(matrices.begin(), matrices.end(), std::not_equal_to<>()) !=
+      matrices.end()) {
+    throw Error(fmt::format("{}: --name '{}': {} has legs that differ; a catalogue of equal "
+                            "legs holds none of its kind",
+                            command, name, found.front()->name));
+  }
+  filter.leg_matrix = matrices.front();
+  if (filter.legs && *filter.legs != mechanism.leg_count()) {
+    throw Error(fmt::format("{}: --name '{}' has {} legs, --legs says {}", command, name,
+                            mechanism.leg_count(), *filter.legs));
+  }
+  filter.legs = mechanism.leg_count();
+}
+
+}  // namespace
+
 catalog::Filter FilterOf(const QueryOptions& options, const std::string& command) {
   catalog::Filter filter;
   if (!options.poc.empty()) {
@@ -355,6 +398,7 @@ catalog::Filter FilterOf(const QueryOptions& options, const std::string& command
       throw Error(fmt::format("{}: --leg-type: {}", command, e.what()));
     }
   }
+  if (!options.name.empty()) NameFilter(options.name, command, filter);
   filter.base = PresetOption(options.base, "--base", command);
   filter.platform = PresetOption(options.platform, "--platform", command);
   filter.listed_only = !options.all;
@@ -399,6 +443,7 @@ std::string QueryCommandText(const QueryOptions& options) {
   add_number("--max-joints", options.max_joints);
   add_number("--max-prismatic", options.max_prismatic);
   add("--leg-type", options.leg_type);
+  add("--name", options.name);
   add("--base", options.base);
   add("--platform", options.platform);
   if (options.all) text += " --all";

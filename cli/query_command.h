@@ -19,6 +19,7 @@ struct QueryOptions {
   std::optional<int> max_joints;     ///< per leg
   std::optional<int> max_prismatic;  ///< per leg
   std::string leg_type;              ///< "RRPRR"; empty for any
+  std::string name;                  ///< a literature mechanism of examples/: its legs
   std::string base;                  ///< preset name; empty for any
   std::string platform;
   /// Every stored row; else only mobile rows free of degenerate geometry.

@@ -494,6 +494,32 @@ TEST_F(QueryFiltersTest, QueryAndAnalyzeUseTheSameVerdictWords) {
 
 // One listing: `report` takes query's filters and shows exactly its rows, in
 // its order, for the same arguments (the page's header is that query).
+TEST_F(QueryFiltersTest, NameListsTheRowsWithTheLegsOfALiteratureMechanism) {
+  // The seed paper's 3-RRC (examples/3-rrc-translational-seed-paper.json):
+  // its leg R||R||C in every arrangement, and no other row. Counted
+  // independently from the notations of every stored row.
+  std::set<std::int64_t> expected;
+  for (const auto& row : *all_) {
+    const std::string notation = row["notation"];
+    if (notation == "3-R||R||C" || notation.rfind("3-R||R||C,", 0) == 0) {
+      expected.insert(row["id"].get<std::int64_t>());
+    }
+  }
+  ASSERT_GE(expected.size(), 5u);
+  EXPECT_EQ(Ids(Query("--name 3-RRC --all")), expected);
+  // The listed ones include the paper's own arrangement.
+  const auto listed = Query("--name " + ShellQuote("3-RRC translational (seed paper)"));
+  bool papers = false;
+  for (const auto& row : listed) {
+    papers |= row["notation"] == "3-R||R||C, base coplanar, platform coplanar";
+  }
+  EXPECT_TRUE(papers);
+  // Legs that differ are in no catalogue of equal legs: said, exit 2.
+  const auto tricept = RunPocsynth("query --db " + ShellQuote(Db()) + " --name Tricept");
+  EXPECT_EQ(tricept.status, 2);
+  EXPECT_NE(tricept.err.find("has legs that differ"), std::string::npos) << tricept.err;
+}
+
 TEST_F(QueryFiltersTest, RotationsFirstLabelsListTheSameRows) {
   // The literature writes 2R1T as often as 1T2R (issue 26).
   for (const auto& [ours, theirs] : {std::pair{"1T2R", "2R1T"}, std::pair{"3T1R", "1R3T"},
