@@ -10,10 +10,18 @@ namespace pocsynth::cli {
 
 namespace {
 
-std::string SchemeLine(const engine::DrivenJoints& joints, int legs) {
+std::string SchemeLine(const engine::DrivenJoints& joints, int legs, double conditioning) {
   const bool base = engine::IsBaseMounted(engine::PackScheme(joints));
-  return fmt::format("  {}  ({}{})\n", engine::DrivenJointsText(joints),
-                     engine::CompactScheme(joints, legs), base ? ", motors on the base" : "");
+  return fmt::format("  {}  ({}{}; conditioning {:.2g})\n", engine::DrivenJointsText(joints),
+                     engine::CompactScheme(joints, legs), base ? ", motors on the base" : "",
+                     conditioning);
+}
+
+std::string ChoiceLine(const engine::MotorChoice& choice, int legs) {
+  return fmt::format(
+      "Motors as engineers choose them: {}  ({}; {}; conditioning {:.2g})\n",
+      engine::DrivenJointsText(choice.joints), engine::CompactScheme(choice.joints, legs),
+      engine::MotorRuleName(choice.rule), choice.conditioning);
 }
 
 std::string VerdictText(const engine::ActuationVerdict& verdict,
@@ -61,7 +69,8 @@ nlohmann::json VerdictJson(const engine::ActuationVerdict& verdict) {
 }  // namespace
 
 std::string ActuationText(const engine::Mechanism& mechanism, const engine::ActuationSchemes& schemes,
-                          const std::optional<engine::ActuationVerdict>& given) {
+                          const std::optional<engine::ActuationVerdict>& given,
+                          const MotorFigures& motors) {
   std::string text;
   const int legs = mechanism.leg_count();
   if (!schemes.decided) {
@@ -77,11 +86,16 @@ std::string ActuationText(const engine::Mechanism& mechanism, const engine::Actu
                         schemes.per_leg ? "one driven joint per leg"
                                         : "other shapes: no scheme of one joint per leg");
     const int shown = std::min<int>(kListedSchemesText, static_cast<int>(schemes.schemes.size()));
-    for (int i = 0; i < shown; ++i) text += SchemeLine(schemes.schemes[i], legs);
+    for (int i = 0; i < shown; ++i) {
+      const double conditioning =
+          i < static_cast<int>(motors.conditioning.size()) ? motors.conditioning[i] : 0.0;
+      text += SchemeLine(schemes.schemes[i], legs, conditioning);
+    }
     if (schemes.count > shown) {
       text += fmt::format("  ... {} more (analyze --json lists up to {})\n", schemes.count - shown,
                           kListedSchemesJson);
     }
+    if (motors.choice) text += ChoiceLine(*motors.choice, legs);
   }
   if (given) {
     text += VerdictText(*given, schemes);
@@ -91,7 +105,8 @@ std::string ActuationText(const engine::Mechanism& mechanism, const engine::Actu
 
 nlohmann::json ActuationJson(const engine::Mechanism& mechanism,
                              const engine::ActuationSchemes& schemes,
-                             const std::optional<engine::ActuationVerdict>& given) {
+                             const std::optional<engine::ActuationVerdict>& given,
+                             const MotorFigures& motors) {
   nlohmann::json list = nlohmann::json::array();
   for (const engine::DrivenJoints& scheme : schemes.schemes) {
     nlohmann::json joints = nlohmann::json::array();
@@ -109,6 +124,14 @@ nlohmann::json ActuationJson(const engine::Mechanism& mechanism,
   }
   if (!schemes.decided) out["reason"] = schemes.reason;
   if (given) out["given"] = VerdictJson(*given);
+  out["conditioning"] = motors.conditioning;
+  if (motors.choice) {
+    nlohmann::json joints = nlohmann::json::array();
+    for (const engine::JointRef& ref : motors.choice->joints) joints.push_back(ref.ToString());
+    out["recommended"] = {{"joints", joints},
+                          {"rule", engine::MotorRuleName(motors.choice->rule)},
+                          {"conditioning", motors.choice->conditioning}};
+  }
   return out;
 }
 

@@ -5,11 +5,13 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/model/mechanism.h"
 #include "engine/analysis/actuation.h"
+#include "engine/analysis/motor_choice.h"
 
 namespace pocsynth::cli {
 
@@ -18,11 +20,21 @@ namespace pocsynth::cli {
 inline constexpr int kListedSchemesText = 5;
 inline constexpr int kListedSchemesJson = 50;
 
+/// What the engine says of the motors beyond the listing: the engineers'
+/// choice (engine/analysis/motor_choice.h) and the conditioning of each
+/// listed scheme (ActuationAnalysis::Conditioning), in the listing's order.
+struct MotorFigures {
+  std::optional<engine::MotorChoice> choice;
+  std::vector<double> conditioning;
+};
+
 std::string ActuationText(const engine::Mechanism& mechanism, const engine::ActuationSchemes& schemes,
-                          const std::optional<engine::ActuationVerdict>& given);
+                          const std::optional<engine::ActuationVerdict>& given,
+                          const MotorFigures& motors);
 
 nlohmann::json ActuationJson(const engine::Mechanism& mechanism,
                              const engine::ActuationSchemes& schemes,
-                             const std::optional<engine::ActuationVerdict>& given);
+                             const std::optional<engine::ActuationVerdict>& given,
+                             const MotorFigures& motors);
 
 }  // namespace pocsynth::cli

@@ -27,6 +27,7 @@
 #include "engine/notation/mechanism_notation.h"
 #include "engine/analysis/actuation.h"
 #include "engine/analysis/engine_agreement.h"
+#include "engine/analysis/motor_choice.h"
 #include "engine/numeric/screw_check.h"
 #include "engine/poc/mobility.h"
 #include "engine/analysis/degenerate_geometry.h"
@@ -75,9 +76,13 @@ int RunAnalyze(const AnalyzeOptions& options) {
   const engine::PocResult& poc = analysis.poc;
   const engine::ActuationSchemes& schemes = *analysis.schemes;
   const engine::DegenerateGeometry& degenerate = *analysis.degenerate;
+  const engine::ActuationAnalysis actuation(mechanism, analysis.geometry, poc);
   std::optional<engine::ActuationVerdict> given;
-  if (driven) {
-    given = engine::ActuationAnalysis(mechanism, analysis.geometry, poc).Check(*driven);
+  if (driven) given = actuation.Check(*driven);
+  MotorFigures motors;
+  motors.choice = engine::ChooseMotors(mechanism, actuation);
+  for (const engine::DrivenJoints& scheme : schemes.schemes) {
+    motors.conditioning.push_back(actuation.Conditioning(scheme));
   }
   const engine::NumericResult* verified = analysis.numeric ? &*analysis.numeric : nullptr;
   std::optional<engine::SummaryPart> differs;
@@ -94,7 +99,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
         {"poc", VoteJson(analysis.poc_vote)},
         {"numeric", analysis.numeric ? VoteJson(analysis.numeric_vote) : nlohmann::json()}};
     out["degenerate"] = DegenerateJson(degenerate);
-    out["actuation"] = ActuationJson(mechanism, schemes, given);
+    out["actuation"] = ActuationJson(mechanism, schemes, given, motors);
     out["geometry"] = GeometryJson(mechanism, draw::DisplayRealisation(mechanism));
     if (row) {
       out["catalogue"] = {{"db", options.input.db},
@@ -121,7 +126,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
         fmt::join(analysis.forced_relations, "; "));
   }
   text += VoteText(analysis);
-  text += ActuationText(mechanism, schemes, given);
+  text += ActuationText(mechanism, schemes, given, motors);
   text += DegenerateText(degenerate);
   if (row) {
     text += fmt::format("Catalogue {} row {}: {}; stored result {}\n", options.input.db,

@@ -58,6 +58,7 @@ add_library(pocsynth_engine
   poc/mobility.cc
   poc/arrangement_directions.cc
   analysis/actuation.cc
+  analysis/motor_choice.cc
   analysis/degenerate_geometry.cc
   analysis/realisation_vote.cc
   analysis/mechanism_summary.cc

@@ -311,6 +311,21 @@ ActuationAnalysis::Ranks ActuationAnalysis::Uncontrolled(const DrivenJoints& joi
   return out;
 }
 
+double ActuationAnalysis::Conditioning(const DrivenJoints& joints) const {
+  if (!decided_ || dof_ == 0 || static_cast<int>(joints.size()) != dof_) return 0.0;
+  const Ranks ranks = Uncontrolled(joints);
+  if (!ranks.clear || ranks.uncontrolled != 0) return 0.0;
+  // Motor rates rho = K_S c, platform twist W c (c the kernel coordinates):
+  // the map is W K_S^+ on the rates a motion can have; internal motions (W c
+  // = 0) add nothing to it.
+  const Eigen::MatrixXd locked = LockedRows(joints);
+  const Eigen::MatrixXd map =
+      Eigen::MatrixXd(platform_) * locked.completeOrthogonalDecomposition().pseudoInverse();
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(map).singularValues();
+  if (s.size() < dof_ || s(0) <= 0) return 0.0;
+  return s(dof_ - 1) / s(0);
+}
+
 ActuationVerdict ActuationAnalysis::Check(const DrivenJoints& joints) const {
   ActuationVerdict verdict;
   verdict.joints = joints;

@@ -111,6 +111,12 @@ class ActuationAnalysis {
   /// a motor) where no such scheme exists. At most `listed` are kept (0:
   /// only the count); every candidate is checked, at most C(36, 6).
   ActuationSchemes Schemes(int listed) const;
+  /// How well a valid scheme drives the platform at the reference
+  /// configuration: the smallest over the largest singular value of the map
+  /// from motor rates to platform twist (1: every direction equally, near 0:
+  /// close to a singularity). 0 for an invalid scheme or an undecided
+  /// actuation.
+  double Conditioning(const DrivenJoints& joints) const;
 
  private:
   struct Ranks {

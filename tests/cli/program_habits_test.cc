@@ -37,7 +37,7 @@ TEST(ProgramHabits, EveryHelpShowsDefaultsAndAnExample) {
   EXPECT_NE(enumerate.find("mobile"), std::string::npos) << enumerate;        // --verify default
   const auto query = RunPocsynth("query --help").out;
   EXPECT_NE(query.find("default: the listed rows: their declared relations kept by a motion, "
-                       "mobile, decided, regular"),
+                       "mobile, of a generic geometry, decided, regular"),
             std::string::npos)
       << query;
 }
