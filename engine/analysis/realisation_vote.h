@@ -6,10 +6,10 @@
 //
 // Why: a topology's mobility is a generic property, the same on an open dense
 // set of geometries, so every random realisation should find it. Measured on
-// the 3-leg, 5-joint catalogue, 759 rows disagreed at the default seeds; at 7
-// realisations per route 749 of them agree by majority, and the outlying
-// realisations were shaky reference configurations (a lower t, or a DOF from
-// a branch point) in all but a handful.
+// the 3-leg, 5-joint catalogue, 759 rows disagreed at the default seeds;
+// built with the vote, 11 do (none listed), and the outlying realisations
+// were shaky reference configurations (a lower t, or a DOF from a branch
+// point) in all but a handful.
 #pragma once
 
 #include <cstdint>
