@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,28 @@ TEST_P(MjcfReference, OneBodyAndJointPerJointAndOneWeldPerExtraLeg) {
   // No scheme given: no actuator, and the file says so.
   EXPECT_EQ(Count(xml, "<motor "), 0);
   EXPECT_NE(xml.find("No actuators"), std::string::npos);
+}
+
+// Every joint's position and axis is written so that it reads back to the
+// same double (issue 26: a 9-digit rounding moved an overconstrained model's
+// axes enough to give it a false DOF in a 1e-9 rank test).
+TEST_P(MjcfReference, JointsReadBackToTheSameDoubles) {
+  const engine::Mechanism m(engine::ParseMechanismJson(GetParam().json, GetParam().name));
+  const engine::Realisation shown = draw::DisplayRealisation(m);
+  const std::string xml = MjcfModel(m, shown, MjcfOptions{});
+  const draw::MechanismGeometry home = draw::PlaceAt(m, shown);
+  for (const draw::PlacedLeg& leg : home.legs) {
+    for (const draw::PlacedJoint& joint : leg.joints) {
+      const std::string key = "<joint name=\"" + JointName(joint.ref) + "\"";
+      const std::size_t at = xml.find(key);
+      ASSERT_NE(at, std::string::npos) << key;
+      const std::size_t pos = xml.find("pos=\"", at) + 5;
+      std::istringstream numbers(xml.substr(pos, xml.find('"', pos) - pos));
+      Eigen::Vector3d read;
+      numbers >> read.x() >> read.y() >> read.z();
+      EXPECT_EQ(read, joint.axis.point) << key;  // exactly, not to a tolerance
+    }
+  }
 }
 
 TEST_P(MjcfReference, MotorsDriveTheBestActuationScheme) {
