@@ -4,10 +4,20 @@
 #include <cctype>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "engine/error.h"
 
 namespace pocsynth::catalog {
+
+std::string LegMatrixText(const std::vector<std::vector<int>>& matrix) {
+  std::vector<std::string> rows;
+  rows.reserve(matrix.size());
+  for (const std::vector<int>& row : matrix) {
+    rows.push_back(fmt::format("[{}]", fmt::join(row, ",")));
+  }
+  return fmt::format("[{}]", fmt::join(rows, ","));
+}
 
 const char* RunStatusName(RunStatus status) {
   switch (status) {

@@ -43,6 +43,10 @@ const char* RunStatusName(RunStatus status);
 std::optional<RunStatus> RunStatusFromName(std::string_view name);
 
 /// One distinct leg (table legs).
+/// A closed leg matrix in the form legs.matrix stores it (compact JSON,
+/// "[[8,1],[1,9]]"): the one writer of that text, for rows and for lookups.
+std::string LegMatrixText(const std::vector<std::vector<int>>& matrix);
+
 struct LegRow {
   std::int64_t id = 0;  ///< assigned by the catalogue; ignored by AddLeg
   int joints = 0;       ///< 1..kMaxLegJoints

@@ -1,8 +1,6 @@
 // Catalogue rows from analysed items, and the committing writer stage.
 #include "catalog/enumeration_sink.h"
 
-#include <nlohmann/json.hpp>
-
 #include "catalog/row_codec.h"
 #include "engine/analysis/actuation.h"
 
@@ -20,7 +18,7 @@ std::vector<std::int64_t> AddJobLegs(CatalogueWriter& writer, const enumerate::J
     const auto& leg = legs.generated[i];
     LegRow row;
     row.joints = leg.joint_count;
-    row.matrix = nlohmann::json(leg.matrix).dump();
+    row.matrix = LegMatrixText(leg.matrix);
     row.chain = leg.chain;
     row.t = leg.t;
     row.r = leg.r;

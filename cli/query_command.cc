@@ -350,7 +350,7 @@ void NameFilter(const std::string& name, const std::string& command, catalog::Fi
   std::vector<std::string> matrices;
   for (int l = 0; l < mechanism.leg_count(); ++l) {
     matrices.push_back(
-        nlohmann::json(engine::ClosedMatrix(engine::CloseLeg(mechanism.leg(l)))).dump());
+        catalog::LegMatrixText(engine::ClosedMatrix(engine::CloseLeg(mechanism.leg(l)))));
   }
   if (std::adjacent_find(matrices.begin(), matrices.end(), std::not_equal_to<>()) !=
       matrices.end()) {

@@ -3,6 +3,7 @@
 #include "catalog/row_codec.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <optional>
@@ -374,6 +375,17 @@ TEST(CatalogRowCodec, ATypicalActuationFitsInThreeBytes) {
   MechanismRow row = testing::Mechanism({1, 1, 1}, 3, 3, 0, {3, 3});
   row.actuation = ActuationRow{true, 200, (1u << 4) | (1u << 10) | (1u << 16)};
   EXPECT_LT(*PackActuationCode(row), std::int64_t{1} << 23);
+}
+
+TEST(CatalogRowCodec, LegMatrixTextIsCompactJson) {
+  // legs.matrix is compared as text (a lookup by --name): the writer's form
+  // is the compact JSON of the matrix.
+  const std::vector<std::vector<int>> matrices[] = {
+      {{8}}, {{8, 1}, {1, 9}}, {{8, 2, 0}, {2, 8, 12}, {0, 12, 9}}};
+  for (const auto& matrix : matrices) {
+    EXPECT_EQ(LegMatrixText(matrix), nlohmann::json(matrix).dump());
+  }
+  EXPECT_EQ(LegMatrixText({{8, 1}, {1, 9}}), "[[8,1],[1,9]]");
 }
 
 TEST(CatalogRowCodec, LegSetJsonRoundTrips) {
