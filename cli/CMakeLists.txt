@@ -1,7 +1,8 @@
 # cli: the pocsynth program: argument parsing, input resolution and printing.
 # Uses engine, enumerate, catalog (and its enumeration sink), draw and mjcf;
 # nothing below it uses cli.
-add_library(pocsynth_cli_report analysis_report.cc actuation_report.cc degenerate_report.cc)
+add_library(pocsynth_cli_report analysis_report.cc actuation_report.cc degenerate_report.cc
+  parasitic_report.cc)
 target_link_libraries(pocsynth_cli_report
   PUBLIC pocsynth_engine nlohmann_json::nlohmann_json
   PRIVATE pocsynth_warnings)

@@ -199,12 +199,13 @@ nlohmann::json ReportJson(const Mechanism& mechanism, const PocResult& poc,
 }
 
 std::string ReportText(const Mechanism& mechanism, const PocResult& poc,
-                       const engine::NumericResult* numeric) {
+                       const engine::NumericResult* numeric, const ParasiticReport* parasitic) {
   std::string text;
   if (!mechanism.name().empty()) text += fmt::format("{}\n", mechanism.name());
   text += fmt::format("DOF: {}\n", DofText(poc));
   text += fmt::format("POC: {}\n", PlatformPocText(poc));
   text += MotionText(poc);
+  if (parasitic != nullptr) text += ParasiticText(*parasitic);
   if (!poc.mobility.decided) {
     text += fmt::format("Finite mobility undecided ({}): the figures are first-order\n",
                         poc.mobility.detail);

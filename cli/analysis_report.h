@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/parasitic_report.h"
 #include "engine/model/mechanism.h"
 #include "engine/numeric/screw_check.h"
 #include "engine/poc/mobility.h"
@@ -17,9 +18,11 @@ nlohmann::json ReportJson(const engine::Mechanism& mechanism, const engine::PocR
                           const engine::NumericResult* numeric = nullptr);
 
 /// The human-readable report; with `numeric`, the screw check and whether
-/// the engines agree (and how they differ when not).
+/// the engines agree (and how they differ when not); with `parasitic`, the
+/// parasitic motion under the motion line.
 std::string ReportText(const engine::Mechanism& mechanism, const engine::PocResult& poc,
-                       const engine::NumericResult* numeric = nullptr);
+                       const engine::NumericResult* numeric = nullptr,
+                       const ParasiticReport* parasitic = nullptr);
 
 /// "t || L1.J3; r || any": the directions of a motion with t translations
 /// and r rotations, as the POC line prints them.

@@ -85,11 +85,13 @@ int RunAnalyze(const AnalyzeOptions& options) {
     motors.conditioning.push_back(actuation.Conditioning(scheme));
   }
   const engine::NumericResult* verified = analysis.numeric ? &*analysis.numeric : nullptr;
+  const std::optional<ParasiticReport> parasitic = ParasiticOf(mechanism, poc);
   std::optional<engine::SummaryPart> differs;
   if (row) differs = engine::FirstDifference(analysis.summary, row->mechanism.summary());
   if (options.json) {
     nlohmann::json out = ReportJson(mechanism, poc, verified);
     out["forced_relations"] = analysis.forced_relations;
+    out["parasitic"] = parasitic ? ParasiticJson(*parasitic) : nlohmann::json();
     if (resolved_named != nullptr) {
       out["named"] = {{"name", resolved_named->name},
                       {"literature_notation", resolved_named->literature_notation},
@@ -119,7 +121,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
                         ours.empty() ? "its legs with the file's arrangement matrices" : ours,
                         resolved_named->file);
   }
-  text += ReportText(mechanism, poc, verified);
+  text += ReportText(mechanism, poc, verified, parasitic ? &*parasitic : nullptr);
   if (!analysis.forced_relations.empty()) {
     text += fmt::format(
         "Forced relations (the legs and arrangements together; analysed with them): {}\n",

@@ -15,7 +15,15 @@
 
 namespace pocsynth::cli {
 
-DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
+engine::GeometryChoice GeometryChoiceOf(const std::string& word, const std::string& command) {
+  if (word == "presentation") return engine::GeometryChoice::kPresentation;
+  if (word == "generic") return engine::GeometryChoice::kGeneric;
+  throw InvalidMechanism(fmt::format(
+      "{}: --geometry: unknown realisation '{}' (presentation or generic)", command, word));
+}
+
+DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate,
+                        engine::GeometryChoice geometry) {
   const engine::Mechanism mechanism(spec);
   // The caption's POC: the one analysis, without the parts a picture omits.
   engine::AnalysisOptions analysis;
@@ -24,7 +32,8 @@ DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
   analysis.actuation = engine::RunWhen::kNever;
   analysis.degeneracy = engine::RunWhen::kNever;
   const engine::PocResult poc = engine::AnalyseMechanism(mechanism, analysis).poc;
-  const engine::Realisation realisation = draw::DisplayRealisation(mechanism);
+  const engine::ShownGeometry shown = draw::DisplayGeometry(mechanism, geometry);
+  const engine::Realisation& realisation = shown.realisation;
   std::vector<draw::MechanismGeometry> frames = {draw::PlaceAt(mechanism, realisation)};
   std::string note;
   if (animate) {
@@ -42,7 +51,7 @@ DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
     }
   }
   const draw::Drawing drawing =
-      draw::DrawMechanism(frames, CaptionOf(mechanism, poc, realisation.seed, note));
+      draw::DrawMechanism(frames, CaptionOf(mechanism, poc, shown, note));
   DrawnMechanism out;
   out.svg = drawing.svg;
   out.animated = drawing.animated;
@@ -53,7 +62,9 @@ DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate) {
 
 int RunDraw(const DrawOptions& options) {
   if (options.out.empty()) throw InvalidMechanism("draw: give -o FILE.svg");
-  const DrawnMechanism drawn = DrawSpec(SpecFromInput(options.input, "draw"), options.animate);
+  const engine::GeometryChoice geometry = GeometryChoiceOf(options.geometry, "draw");
+  const DrawnMechanism drawn =
+      DrawSpec(SpecFromInput(options.input, "draw"), options.animate, geometry);
   std::ofstream file(options.out, std::ios::binary);
   file << drawn.svg;
   file.close();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/mechanism_input.h"
+#include "engine/analysis/shown_geometry.h"
 
 namespace pocsynth::cli {
 
@@ -12,7 +13,12 @@ struct DrawOptions {
   MechanismInput input;
   std::string out;  ///< -o FILE.svg
   bool animate = false;
+  /// --geometry: "presentation" (default) or "generic".
+  std::string geometry = "presentation";
 };
+
+/// The choice --geometry names; throws InvalidMechanism on another word.
+engine::GeometryChoice GeometryChoiceOf(const std::string& word, const std::string& command);
 
 /// Writes the SVG; prints one line saying what was drawn. Throws
 /// InvalidMechanism / Error (exit status 2 in main).
@@ -25,6 +31,7 @@ struct DrawnMechanism {
   std::string summary;
   bool animated = false;
 };
-DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate);
+DrawnMechanism DrawSpec(const engine::MechanismSpec& spec, bool animate,
+                        engine::GeometryChoice geometry);
 
 }  // namespace pocsynth::cli

@@ -29,8 +29,20 @@ std::string NotationOf(const engine::Mechanism& mechanism) {
                                          mechanism.platform().preset);
 }
 
+std::string GeometryLine(const engine::ShownGeometry& shown) {
+  if (shown.presentation) {
+    return "Presentation realisation: equal legs at equal angles about z, platform above the "
+           "base; same DOF and POC as the generic one (--geometry generic); view: z up";
+  }
+  std::string line = fmt::format(
+      "Generic realisation, seed {} (pocsynth analyze --json: \"geometry\"); view: z up",
+      shown.realisation.seed);
+  if (!shown.fallback.empty()) line += fmt::format("; not the presentation one: {}", shown.fallback);
+  return line;
+}
+
 draw::Caption CaptionOf(const engine::Mechanism& mechanism, const engine::PocResult& poc,
-                        std::uint64_t seed, const std::string& note) {
+                        const engine::ShownGeometry& shown, const std::string& note) {
   draw::Caption caption;
   const std::string notation = NotationOf(mechanism);
   const std::string& name = mechanism.name();
@@ -49,8 +61,7 @@ draw::Caption CaptionOf(const engine::Mechanism& mechanism, const engine::PocRes
     motion += fmt::format(": {}", fmt::join(parts, "; "));
   }
   caption.lines.push_back(fmt::format("DOF {}    POC {}", poc.dof, motion));
-  caption.lines.push_back(fmt::format(
-      "Generic realisation, seed {} (pocsynth analyze --json: \"geometry\"); view: z up", seed));
+  caption.lines.push_back(GeometryLine(shown));
   if (!note.empty()) caption.lines.push_back(note);
   for (int l = 0; l < mechanism.leg_count(); ++l) {
     caption.legs.push_back(engine::PrintChain(engine::CloseLeg(mechanism.leg(l))));

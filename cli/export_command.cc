@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/count_text.h"
+#include "cli/draw_command.h"
 #include "cli/drawing_caption.h"
 #include "draw/mechanism_geometry.h"
 #include "engine/analysis/mechanism_analysis.h"
@@ -19,9 +20,12 @@ namespace pocsynth::cli {
 int RunExport(const ExportOptions& options) {
   if (!options.mjcf) throw InvalidMechanism("export: give a format: --mjcf");
   if (options.out.empty()) throw InvalidMechanism("export: give -o FILE.xml");
+  const engine::GeometryChoice geometry = GeometryChoiceOf(options.geometry, "export");
   const engine::Mechanism mechanism(SpecFromInput(options.input, "export"));
-  const engine::Realisation realisation = draw::DisplayRealisation(mechanism);
+  const engine::ShownGeometry shown = draw::DisplayGeometry(mechanism, geometry);
+  const engine::Realisation& realisation = shown.realisation;
   mjcf::MjcfOptions mjcf_options;
+  mjcf_options.presentation = shown.presentation;
   mjcf_options.model_name =
       mechanism.name().empty() ? NotationOf(mechanism) : mechanism.name();
   // Motors on the best actuation scheme (a topological fact: decided on the
@@ -37,12 +41,17 @@ int RunExport(const ExportOptions& options) {
   file << xml;
   file.close();
   if (!file) throw Error(fmt::format("export: {}: cannot write the file", options.out));
-  std::cout << fmt::format("{}: {}, {}, {} -> {}\n", NotationOf(mechanism),
+  std::cout << fmt::format("{}: {}, {}, {}; {} -> {}\n", NotationOf(mechanism),
                            CountText(mechanism.total_joints(), "joint"),
                            CountText(mechanism.leg_count(), "leg"),
                            mjcf_options.actuated.empty()
                                ? std::string("no actuators (no valid actuation scheme)")
                                : "motors on " + engine::DrivenJointsText(mjcf_options.actuated),
+                           shown.presentation ? "presentation realisation"
+                                              : "generic realisation" +
+                                                    (shown.fallback.empty()
+                                                         ? std::string()
+                                                         : " (" + shown.fallback + ")"),
                            options.out);
   return 0;
 }

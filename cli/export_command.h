@@ -11,6 +11,7 @@ struct ExportOptions {
   MechanismInput input;
   std::string out;  ///< -o FILE.xml
   bool mjcf = false;
+  std::string geometry = "presentation";  ///< --geometry, as draw's
 };
 
 /// Writes the model; prints one line. Throws InvalidMechanism / Error.

@@ -158,6 +158,16 @@ void AddQuery(CLI::App& app, Commands& c) {
 
 }
 
+// draw's, export's and report's --geometry.
+void AddGeometryOption(CLI::App& command, std::string& geometry) {
+  command
+      .add_option("--geometry", geometry,
+                  "presentation: equal legs at equal angles about z, platform above the base, "
+                  "checked to move as the generic realisation does (else the generic one, "
+                  "and the caption says why); generic: the numeric check's random realisation")
+      ->capture_default_str();
+}
+
 // merge, bench, draw, export, report.
 void AddOtherCommands(CLI::App& app, Commands& c) {
   c.merge_cmd = app.add_subcommand("merge", "combine shard catalogues into one");
@@ -175,6 +185,7 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   cli::AddMechanismInputOptions(*c.draw_cmd, c.draw.input);
   c.draw_cmd->add_option("-o,--output", c.draw.out, "the SVG file to write");
   c.draw_cmd->add_flag("--animate", c.draw.animate, "move the platform along its finite motion");
+  AddGeometryOption(*c.draw_cmd, c.draw.geometry);
   Examples(c.draw_cmd, {"pocsynth draw --mechanism Tricept -o tricept.svg",
                         "pocsynth draw --db catalogue.db --id 8924 --animate -o row.svg"});
 
@@ -182,6 +193,7 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   cli::AddMechanismInputOptions(*c.export_cmd, c.export_options.input);
   c.export_cmd->add_option("-o,--output", c.export_options.out, "the model file to write");
   c.export_cmd->add_flag("--mjcf", c.export_options.mjcf, "MuJoCo MJCF XML");
+  AddGeometryOption(*c.export_cmd, c.export_options.geometry);
   Example(c.export_cmd, "pocsynth export --mjcf examples/3-rps-hunt.json -o 3-rps.xml");
 
   c.report_cmd =
@@ -191,6 +203,7 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   c.report_cmd->add_option("--limit", c.report.query.limit, "at most this many rows (default 20)");
   c.report_cmd->add_option("-o,--output", c.report.out, "the HTML file to write");
   c.report_cmd->add_flag("--animate", c.report.animate, "animated drawings");
+  AddGeometryOption(*c.report_cmd, c.report.geometry);
   Example(c.report_cmd,
           "pocsynth report --db catalogue.db --poc 3T --legs 3 --limit 10 -o 3t.html");
 

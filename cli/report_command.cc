@@ -57,6 +57,7 @@ int RunReport(const ReportOptions& options) {
   if (!query_options.group_by.empty()) throw Error("report: --group-by is query's alone");
   // query's filter, so that the page lists exactly query's rows.
   const catalog::Filter filter = FilterOf(query_options, "report");
+  const engine::GeometryChoice geometry = GeometryChoiceOf(options.geometry, "report");
   const std::string query = QueryCommandText(query_options);
   catalog::CatalogueReader reader(query_options.db);
   std::vector<draw::ReportRow> rows;
@@ -67,7 +68,7 @@ int RunReport(const ReportOptions& options) {
     // Captioned with the row's notation, as `query` prints the row.
     engine::MechanismSpec spec = catalog::SpecOfEntry(entry);
     spec.name = entry.notation;
-    row.svg = DrawSpec(spec, options.animate).svg;
+    row.svg = DrawSpec(spec, options.animate, geometry).svg;
     row.results.push_back(fmt::format("DOF {}, POC {}, loops xi {}, overconstraints {}", m.dof,
                                       entry.label, fmt::join(m.loop_xi, " "),
                                       m.overconstraints()));

@@ -18,6 +18,7 @@ struct ReportOptions {
   }();
   std::string out;  ///< -o report.html
   bool animate = false;
+  std::string geometry = "presentation";  ///< --geometry, as draw's
 };
 
 /// Writes the page; prints one line. Throws pocsynth::Error.

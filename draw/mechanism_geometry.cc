@@ -74,7 +74,7 @@ Eigen::Vector3d Oriented(const Eigen::Vector3d& direction, bool up) {
 }
 
 void PlaceLeg(const Mechanism& mechanism, const Realisation& real, int leg,
-              Realisation& placed) {
+              RevolutePlacement revolute, Realisation& placed) {
   const int f = mechanism.joint_count(leg);
   const Closure& closure = mechanism.closure();
   std::vector<std::optional<Eigen::Vector3d>> location(f);
@@ -99,6 +99,8 @@ void PlaceLeg(const Mechanism& mechanism, const Realisation& real, int leg,
       } else {
         location[j] = shared->point;  // the joints of an S (or a U written with *)
       }
+    } else if (revolute == RevolutePlacement::kAsRealised) {
+      location[j] = axis.point;
     } else {
       location[j] = ClosestOnLine(axis, from);
     }
@@ -139,10 +141,13 @@ void PlaceLeg(const Mechanism& mechanism, const Realisation& real, int leg,
 
 }  // namespace
 
-Realisation PlaceJoints(const Mechanism& mechanism, const Realisation& realisation) {
+Realisation PlaceJoints(const Mechanism& mechanism, const Realisation& realisation,
+                        RevolutePlacement revolute) {
   POCSYNTH_CHECK(static_cast<int>(realisation.axes.size()) == mechanism.total_joints());
   Realisation placed = realisation;
-  for (int leg = 0; leg < mechanism.leg_count(); ++leg) PlaceLeg(mechanism, realisation, leg, placed);
+  for (int leg = 0; leg < mechanism.leg_count(); ++leg) {
+    PlaceLeg(mechanism, realisation, leg, revolute, placed);
+  }
   return placed;
 }
 
@@ -158,6 +163,17 @@ Realisation DisplayRealisation(const Mechanism& mechanism, const NumericOptions&
     realisation = Transformed(realisation, RandomRigidMotion(DeriveSeed(numeric.seed, 0xf7a3e)));
   }
   return PlaceJoints(mechanism, realisation);
+}
+
+engine::ShownGeometry DisplayGeometry(const Mechanism& mechanism, engine::GeometryChoice choice,
+                                      const NumericOptions& options) {
+  engine::ShownGeometry shown = engine::ChooseGeometry(mechanism, choice, options);
+  // The layout spread its joints along the leg on purpose; the generic
+  // realisation's points are random, so they are walked along the lines.
+  shown.realisation = PlaceJoints(mechanism, shown.realisation,
+                                  shown.presentation ? RevolutePlacement::kAsRealised
+                                                     : RevolutePlacement::kNearestToPrevious);
+  return shown;
 }
 
 MechanismGeometry PlaceAt(const Mechanism& mechanism, const Realisation& realisation,

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/analysis/shown_geometry.h"
 #include "engine/model/mechanism.h"
 #include "engine/model/topology.h"
 #include "engine/numeric/screw_check.h"
@@ -40,12 +41,26 @@ inline constexpr double kDisplaySphereRadius = 0.45;
 /// InvalidMechanism when the closure admits no geometry.
 Realisation DisplayRealisation(const Mechanism& mechanism, const NumericOptions& options = {});
 
+/// The realisation a picture or a model shows (engine::ChooseGeometry: the
+/// textbook layout where it moves as the generic realisation does), its
+/// joints placed: the textbook layout's revolute joints where the layout put
+/// them, the generic one's as DisplayRealisation places them.
+engine::ShownGeometry DisplayGeometry(const Mechanism& mechanism, engine::GeometryChoice choice,
+                                      const NumericOptions& options = {});
+
+/// Where PlaceJoints draws a revolute joint outside a common point.
+enum class RevolutePlacement {
+  kNearestToPrevious,  ///< the point of its line nearest the joint before it
+  kAsRealised,         ///< the realisation's own point of the line
+};
+
 /// Places the joints of `realisation` for display (see DisplayRealisation):
 /// a revolute joint at the point of its line nearest the joint before it; the
 /// joints of a common point of one leg (an S) at that point; the joints of a
 /// common point that several legs share at kDisplaySphereRadius from it; a
 /// prismatic joint between its neighbours. Deterministic.
-Realisation PlaceJoints(const Mechanism& mechanism, const Realisation& realisation);
+Realisation PlaceJoints(const Mechanism& mechanism, const Realisation& realisation,
+                        RevolutePlacement revolute = RevolutePlacement::kNearestToPrevious);
 
 /// One joint at a configuration, in the base frame.
 struct PlacedJoint {

@@ -5,13 +5,15 @@
 #   error.h, check.h, random.h, result_status.h  shared basics
 #   model/        topology codes, relation closure, legs, the mechanism
 #   notation/     chain, mechanism-notation and JSON readers and printers
-#   realisation/  generic geometry of the relations (directions, then axes)
+#   realisation/  generic geometry of the relations (directions, then axes),
+#                 and the presentation layout of pictures and models
 #   numeric/      subspaces, twists, ranks, loop kinematics, first and second
 #                 order, finite mobility and motion, the screw check
 #   poc/          the POC rules of the seed paper (leg POC, intersections,
 #                 loops, named directions) with their route's finite mobility
 #   analysis/     what combines the routes: engine agreement, actuation,
-#                 degenerate geometry, the one analysis sequence and the
+#                 degenerate geometry, the geometry shown and the parasitic
+#                 motion named in it, the one analysis sequence and the
 #                 summary a catalogue row stores
 # The files of examples/ are embedded, so that `--mechanism NAME` finds the
 # literature mechanisms wherever the program runs; editing one re-runs the
@@ -43,6 +45,7 @@ add_library(pocsynth_engine
   realisation/direction_realisation.cc
   realisation/geometric_realisation.cc
   realisation/forced_relations.cc
+  realisation/presentation_realisation.cc
   numeric/subspace.cc
   numeric/rank.cc
   numeric/twist_space.cc
@@ -58,6 +61,8 @@ add_library(pocsynth_engine
   poc/mobility.cc
   poc/arrangement_directions.cc
   analysis/actuation.cc
+  analysis/shown_geometry.cc
+  analysis/parasitic_motion.cc
   analysis/motor_choice.cc
   analysis/degenerate_geometry.cc
   analysis/realisation_vote.cc

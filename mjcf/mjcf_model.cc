@@ -52,8 +52,12 @@ std::string BodyName(const engine::JointRef& ref) {
 namespace {
 
 std::string Header(const engine::Realisation& realisation, const MjcfOptions& options) {
+  const std::string realised =
+      options.presentation
+          ? std::string("the presentation realisation (equal legs at equal angles about z)")
+          : fmt::format("the generic realisation (seed {})", realisation.seed);
   return fmt::format(
-      "<!-- pocsynth export --mjcf: the generic realisation (seed {}) at its own pose. -->\n"
+      "<!-- pocsynth export --mjcf: {} at its own pose. -->\n"
       "<mujoco model=\"{}\">\n"
       "  <compiler angle=\"radian\"/>\n"
       // Dense Jacobians: efc_J is nefc x nv, as the mobility test reads it.
@@ -67,7 +71,7 @@ std::string Header(const engine::Realisation& realisation, const MjcfOptions& op
       "<equality solref=\"0.002 1\" solimp=\"0.99 0.999 0.001\"/></default>\n"
       "  <worldbody>\n"
       "    <light pos=\"0 0 3\" dir=\"0 0 -1\"/>\n",
-      realisation.seed, draw::XmlEscape(options.model_name));
+      realised, draw::XmlEscape(options.model_name));
 }
 
 // One joint's body (left open), with its guide, axis and link to the next.

@@ -18,6 +18,9 @@ struct MjcfOptions {
   /// actuation scheme (engine/analysis/actuation.h); empty writes no actuator and a
   /// comment that says so.
   std::vector<engine::JointRef> actuated;
+  /// The realisation is the presentation one (engine::ChooseGeometry), as
+  /// the file's first comment says; else the generic one of its seed.
+  bool presentation = false;
 };
 
 /// Names used in the model: joint "L1.J2", the body after it "L1.B2", the

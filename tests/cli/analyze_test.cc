@@ -164,6 +164,26 @@ TEST(AnalyzeCommand, ANameOfExamplesIsTheLiteratureMechanism) {
   EXPECT_EQ(std::count(neither.err.begin(), neither.err.end(), '\n'), 1);
 }
 
+// The parasitic motion spelled out (issue 26): 3-RPS's centre moves in x and
+// y with its tilts, its torsion stays zero; nothing follows in a 3T motion.
+TEST(AnalyzeCommand, NamesTheParasiticMotion) {
+  const auto text = testing::RunPocsynth(
+      "analyze " + testing::ShellQuote(std::string(POCSYNTH_TEST_DATA_DIR) +
+                                       "/../../examples/3-rps-hunt.json"));
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("Parasitic motion: x and y follow rx and ry (driven: z, rx and ry; "),
+            std::string::npos)
+      << text.out;
+  const auto json = AnalyzeJson("--mechanism Tricept");
+  const auto& parasitic = json["parasitic"];
+  EXPECT_EQ(parasitic["decided"], true);
+  EXPECT_EQ(parasitic["frame"], "presentation");
+  EXPECT_EQ(parasitic["driving"], nlohmann::json::parse(R"(["z", "rx", "ry"])"));
+  EXPECT_EQ(parasitic["following"][2]["coordinate"], "rz");
+  EXPECT_EQ(parasitic["following"][2]["on"], nlohmann::json::parse(R"(["rx", "ry"])"));
+  EXPECT_TRUE(AnalyzeJson("--mechanism 3-UPU")["parasitic"].is_null());
+}
+
 // A row whose first realisations disagree (v6 row 874019 of the 5-joint
 // catalogue): the vote over realisations decides it, and analyze says so.
 TEST(AnalyzeVerify, SaysWhenAVoteOverRealisationsDecided) {

@@ -185,6 +185,32 @@ TEST(DrawCommand, MixedLegNotationIsTheFile) {
   std::remove(b.c_str());
 }
 
+// The caption says which realisation is drawn; --geometry generic draws the
+// numeric check's, and the model's first comment says the same.
+TEST(DrawCommand, PresentationByDefaultGenericOnRequest) {
+  const std::string shown = ::testing::TempDir() + "pocsynth_draw_presentation.svg";
+  const std::string generic = ::testing::TempDir() + "pocsynth_draw_generic.svg";
+  const std::string model = ::testing::TempDir() + "pocsynth_draw_presentation.xml";
+  ASSERT_EQ(RunPocsynth("draw --mechanism 'Tsai 3-UPU' -o " + ShellQuote(shown)).status, 0);
+  ASSERT_EQ(
+      RunPocsynth("draw --mechanism 'Tsai 3-UPU' --geometry generic -o " + ShellQuote(generic))
+          .status,
+      0);
+  const auto run = RunPocsynth("export --mechanism 'Tsai 3-UPU' --mjcf -o " + ShellQuote(model));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("; presentation realisation -> "), std::string::npos) << run.out;
+  EXPECT_NE(ReadText(shown).find("Presentation realisation: equal legs at equal angles about z"),
+            std::string::npos);
+  EXPECT_NE(ReadText(generic).find("Generic realisation, seed "), std::string::npos);
+  EXPECT_NE(ReadText(model).find("the presentation realisation"), std::string::npos);
+  // A four-bar's symmetric layout folds flat: the generic one, and why.
+  const std::string folded = ::testing::TempDir() + "pocsynth_draw_four_bar.svg";
+  ASSERT_EQ(RunPocsynth("draw --mechanism 'Planar four-bar' -o " + ShellQuote(folded)).status, 0);
+  EXPECT_NE(ReadText(folded).find("not the presentation one: the textbook layout moves otherwise"),
+            std::string::npos);
+  for (const std::string& f : {shown, generic, model, folded}) std::remove(f.c_str());
+}
+
 TEST(DrawCommand, BadInputIsOneLineAndStatusTwo) {
   for (const std::string& args :
        {std::string("draw --leg 'R%R' -o /tmp/x.svg"), std::string("draw --leg R-R"),
@@ -195,7 +221,9 @@ TEST(DrawCommand, BadInputIsOneLineAndStatusTwo) {
         std::string("draw --leg R --mechanism R -o /tmp/x.svg"),
         std::string("export --leg R-R -o /tmp/x.xml"),
         std::string("draw --db /nonexistent.db --id 3 -o /tmp/x.svg"),
-        std::string("draw --id 3 -o /tmp/x.svg")}) {
+        std::string("draw --id 3 -o /tmp/x.svg"),
+        std::string("draw --mechanism Tricept --geometry textbook -o /tmp/x.svg"),
+        std::string("export --mechanism Tricept --mjcf --geometry x -o /tmp/x.xml")}) {
     const auto run = RunPocsynth(args);
     EXPECT_EQ(run.status, 2) << args;
     EXPECT_TRUE(run.out.empty()) << args;
