@@ -17,11 +17,12 @@ std::string SchemeLine(const engine::DrivenJoints& joints, int legs, double cond
                      conditioning);
 }
 
+// The engineers' choice, first in the text's list: the rule that chose it.
 std::string ChoiceLine(const engine::MotorChoice& choice, int legs) {
-  return fmt::format(
-      "Motors as engineers choose them: {}  ({}; {}; conditioning {:.2g})\n",
-      engine::DrivenJointsText(choice.joints), engine::CompactScheme(choice.joints, legs),
-      engine::MotorRuleName(choice.rule), choice.conditioning);
+  return fmt::format("  {}  ({}; the engineers' choice: {}; conditioning {:.2g})\n",
+                     engine::DrivenJointsText(choice.joints),
+                     engine::CompactScheme(choice.joints, legs),
+                     engine::MotorRuleName(choice.rule), choice.conditioning);
 }
 
 std::string VerdictText(const engine::ActuationVerdict& verdict,
@@ -81,21 +82,30 @@ std::string ActuationText(const engine::Mechanism& mechanism, const engine::Actu
     text += "Actuation: no valid scheme (no set of motors, one per platform DOF, stops the "
             "platform)\n";
   } else {
-    text += fmt::format("Actuation: {} valid scheme{} ({}), best first:\n", schemes.count,
+    text += fmt::format("Actuation: {} valid scheme{} ({}), {}:\n", schemes.count,
                         schemes.count == 1 ? "" : "s",
                         schemes.per_leg ? "one driven joint per leg"
-                                        : "other shapes: no scheme of one joint per leg");
-    const int shown = std::min<int>(kListedSchemesText, static_cast<int>(schemes.schemes.size()));
-    for (int i = 0; i < shown; ++i) {
+                                        : "other shapes: no scheme of one joint per leg",
+                        motors.choice ? "the engineers' choice first, the others by position"
+                                      : "best first");
+    // The engineers' choice leads; the rest keep the contract's order of
+    // `schemes` (the JSON list is that order, unchanged).
+    int shown = 0;
+    if (motors.choice) {
+      text += ChoiceLine(*motors.choice, legs);
+      ++shown;
+    }
+    for (std::size_t i = 0; i < schemes.schemes.size() && shown < kListedSchemesText; ++i) {
+      if (motors.choice && schemes.schemes[i] == motors.choice->joints) continue;
       const double conditioning =
-          i < static_cast<int>(motors.conditioning.size()) ? motors.conditioning[i] : 0.0;
+          i < motors.conditioning.size() ? motors.conditioning[i] : 0.0;
       text += SchemeLine(schemes.schemes[i], legs, conditioning);
+      ++shown;
     }
     if (schemes.count > shown) {
       text += fmt::format("  ... {} more (analyze --json lists up to {})\n", schemes.count - shown,
                           kListedSchemesJson);
     }
-    if (motors.choice) text += ChoiceLine(*motors.choice, legs);
   }
   if (given) {
     text += VerdictText(*given, schemes);

@@ -164,6 +164,27 @@ TEST(AnalyzeCommand, ANameOfExamplesIsTheLiteratureMechanism) {
   EXPECT_EQ(std::count(neither.err.begin(), neither.err.end(), '\n'), 1);
 }
 
+// The built schemes lead analyze's list (issue 26): the legs' P of 3-RPS and
+// Tsai's 3-UPU, the three UPS legs' P of the Tricept, the base R of the
+// planar 3-RRR (the literature's, examples/published.json).
+TEST(AnalyzeActuation, TheBuiltSchemeLeadsTheList) {
+  const std::pair<const char*, const char*> built[] = {
+      {"3-RPS", "L1.J2,L2.J2,L3.J2"},
+      {"Tsai 3-UPU", "L1.J3,L2.J3,L3.J3"},
+      {"Tricept", "L1.J3,L2.J3,L3.J3"},
+      {"Exechon", "L1.J3,L2.J3,L3.J4"},
+      {"Planar 3-RRR", "L1.J1,L2.J1,L3.J1"}};
+  for (const auto& [name, motors] : built) {
+    const auto run = testing::RunPocsynth("analyze --mechanism " + testing::ShellQuote(name));
+    ASSERT_EQ(run.status, 0) << run.err;
+    const std::size_t list = run.out.find("the engineers' choice first, the others by position:\n");
+    ASSERT_NE(list, std::string::npos) << run.out;
+    const std::size_t line = run.out.find('\n', list) + 1;
+    EXPECT_EQ(run.out.substr(line, run.out.find("  (", line) - line), std::string("  ") + motors)
+        << name;
+  }
+}
+
 // The parasitic motion spelled out (issue 26): 3-RPS's centre moves in x and
 // y with its tilts, its torsion stays zero; nothing follows in a 3T motion.
 TEST(AnalyzeCommand, NamesTheParasiticMotion) {
