@@ -169,21 +169,30 @@ class Layout {
   }
 
   // A class with joints in two legs of one group at different angles must
-  // be turned onto itself by the symmetry: it is vertical.
-  bool SharedAcrossStations(int g) const {
+  // be turned onto itself by the symmetry. Under a third of a turn or less
+  // only z is; under a half turn (two legs opposite) every horizontal line
+  // is too: two coaxial axes then lie on the diameter through both legs
+  // (the Exechon's two U axes), two parallel ones along the tangent.
+  std::optional<Eigen::Vector3d> Pinned(int g, const Eigen::Matrix3d& frame) const {
     const JointRef ref = mechanism_.RefOf(g);
     const LegStation& station = stations_[ref.leg];
+    bool shared = false;
+    bool coaxial = false;
     for (int h = 0; h < n_; ++h) {
       const int leg = mechanism_.RefOf(h).leg;
-      if (leg == ref.leg || stations_[leg].group != station.group ||
-          !closure_.Parallel(g, h)) {
+      if (leg == ref.leg || stations_[leg].group != station.group || !closure_.Parallel(g, h)) {
         continue;
       }
-      if (std::abs(std::remainder(stations_[leg].angle - station.angle, 2.0 * M_PI)) > 1e-9) {
-        return true;
+      if (std::abs(std::remainder(stations_[leg].angle - station.angle, 2.0 * M_PI)) < 1e-9) {
+        continue;
       }
+      shared = true;
+      coaxial = coaxial || (closure_.type(g) == JointType::kRevolute &&
+                            closure_.type(h) == JointType::kRevolute && closure_.Coaxial(g, h));
     }
-    return false;
+    if (!shared) return std::nullopt;
+    if (group_legs_[station.group].size() != 2) return Eigen::Vector3d::UnitZ();
+    return coaxial ? Eigen::Vector3d(frame.col(0)) : Eigen::Vector3d(frame.col(1));
   }
 
   // A joint's role direction: revolute axes fan about the leg, starting from
@@ -191,7 +200,7 @@ class Layout {
   // meet in its plane); prismatic joints along the leg, later ones fanned.
   Eigen::Vector3d Role(int g, const Eigen::Matrix3d& frame, const Eigen::Vector3d& along,
                        int revolute_index, int prismatic_index) const {
-    if (SharedAcrossStations(g)) return Eigen::Vector3d::UnitZ();
+    if (const std::optional<Eigen::Vector3d> pinned = Pinned(g, frame)) return *pinned;
     if (closure_.type(g) == JointType::kRevolute) {
       const Eigen::Vector3d tilted =
           std::cos(kTilt) * frame.col(1) + std::sin(kTilt) * frame.col(2);

@@ -203,10 +203,11 @@ TEST(DrawCommand, PresentationByDefaultGenericOnRequest) {
             std::string::npos);
   EXPECT_NE(ReadText(generic).find("Generic realisation, seed "), std::string::npos);
   EXPECT_NE(ReadText(model).find("the presentation realisation"), std::string::npos);
-  // A four-bar's symmetric layout folds flat: the generic one, and why.
-  const std::string folded = ::testing::TempDir() + "pocsynth_draw_four_bar.svg";
-  ASSERT_EQ(RunPocsynth("draw --mechanism 'Planar four-bar' -o " + ShellQuote(folded)).status, 0);
-  EXPECT_NE(ReadText(folded).find("not the presentation one: the textbook layout moves otherwise"),
+  // The 3-PRS's symmetric R axes would all meet: the generic one, and why.
+  const std::string folded = ::testing::TempDir() + "pocsynth_draw_3_prs.svg";
+  ASSERT_EQ(RunPocsynth("draw --mechanism 3-PRS -o " + ShellQuote(folded)).status, 0);
+  EXPECT_NE(ReadText(folded).find("not the presentation one: no textbook layout keeps the "
+                                  "relations (L1.J2 and L2.J2 intersect"),
             std::string::npos);
   for (const std::string& f : {shown, generic, model, folded}) std::remove(f.c_str());
 }

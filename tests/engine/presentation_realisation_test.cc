@@ -137,15 +137,30 @@ TEST(PresentationStations, TriceptsOddLegStandsOnTheAxisAndExechonsInTheGap) {
 }
 
 TEST(PresentationChoice, FallsBackToTheGenericRealisationAndSaysWhy) {
-  // A four-bar's two RR legs turned onto each other by a half turn lie on
-  // one line: a folded, shaky configuration, not the four-bar's motion.
-  const Mechanism m(ReadMechanismFile(kExamples + "/planar-four-bar.json"));
+  // The 3-PRS's R axes, horizontal and at one height in every leg turned
+  // copy, all meet: a relation no declaration states.
+  const Mechanism m(ReadMechanismFile(kExamples + "/3-prs-vertical-guides.json"));
   const ShownGeometry shown = ChooseGeometry(m, GeometryChoice::kPresentation);
   EXPECT_FALSE(shown.presentation);
-  EXPECT_NE(shown.fallback.find("moves otherwise"), std::string::npos) << shown.fallback;
+  EXPECT_NE(shown.fallback.find("no textbook layout keeps the relations (L1.J2 and L2.J2 intersect"),
+            std::string::npos)
+      << shown.fallback;
   const ShownGeometry generic = ChooseGeometry(m, GeometryChoice::kGeneric);
   EXPECT_EQ(generic.realisation.seed, shown.realisation.seed);
   EXPECT_TRUE(generic.fallback.empty());
+}
+
+TEST(PresentationChoice, TwoOppositeLegsKeepTheirPlane) {
+  // The planar four-bar: two RR legs opposite each other, every axis
+  // parallel: along the tangent, so that the four-bar stands in the
+  // vertical plane through both legs, base pivots below the coupler's.
+  const Mechanism m(ReadMechanismFile(kExamples + "/planar-four-bar.json"));
+  const ShownGeometry shown = ChooseGeometry(m, GeometryChoice::kPresentation);
+  ASSERT_TRUE(shown.presentation) << shown.fallback;
+  for (int g = 0; g < m.total_joints(); ++g) {
+    EXPECT_LT(std::abs(shown.realisation.axes[g].direction.x()), 1e-12) << g;
+    EXPECT_LT(std::abs(shown.realisation.axes[g].direction.z()), 1e-12) << g;
+  }
 }
 
 }  // namespace
