@@ -177,21 +177,22 @@ class Layout {
     const JointRef ref = mechanism_.RefOf(g);
     const LegStation& station = stations_[ref.leg];
     bool shared = false;
+    bool half_turns_only = true;
     bool coaxial = false;
     for (int h = 0; h < n_; ++h) {
       const int leg = mechanism_.RefOf(h).leg;
       if (leg == ref.leg || stations_[leg].group != station.group || !closure_.Parallel(g, h)) {
         continue;
       }
-      if (std::abs(std::remainder(stations_[leg].angle - station.angle, 2.0 * M_PI)) < 1e-9) {
-        continue;
-      }
+      const double turn = std::abs(std::remainder(stations_[leg].angle - station.angle, 2.0 * M_PI));
+      if (turn < 1e-9) continue;
       shared = true;
+      half_turns_only = half_turns_only && std::abs(turn - M_PI) < 1e-9;
       coaxial = coaxial || (closure_.type(g) == JointType::kRevolute &&
                             closure_.type(h) == JointType::kRevolute && closure_.Coaxial(g, h));
     }
     if (!shared) return std::nullopt;
-    if (group_legs_[station.group].size() != 2) return Eigen::Vector3d::UnitZ();
+    if (!half_turns_only) return Eigen::Vector3d::UnitZ();
     return coaxial ? Eigen::Vector3d(frame.col(0)) : Eigen::Vector3d(frame.col(1));
   }
 
