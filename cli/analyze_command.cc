@@ -114,11 +114,8 @@ int RunAnalyze(const AnalyzeOptions& options) {
   }
   std::string text;
   if (resolved_named != nullptr) {
-    // An arrangement matrix has no notation yet: the file says it.
-    const std::string ours = NotationOf(mechanism);
     text += fmt::format("Literature notation: {}; ours: {} (examples/{})\n",
-                        resolved_named->literature_notation,
-                        ours.empty() ? "its legs with the file's arrangement matrices" : ours,
+                        resolved_named->literature_notation, NotationOf(mechanism),
                         resolved_named->file);
   }
   text += ReportText(mechanism, poc, verified, parasitic ? &*parasitic : nullptr);

@@ -22,11 +22,13 @@ std::string Directions(const std::vector<std::string>& refs) {
 
 std::string NotationOf(const engine::Mechanism& mechanism) {
   std::vector<std::string> chains;
+  std::vector<int> joint_counts;
   for (int l = 0; l < mechanism.leg_count(); ++l) {
     chains.push_back(engine::PrintChain(engine::CloseLeg(mechanism.leg(l))));
+    joint_counts.push_back(mechanism.joint_count(l));
   }
-  return engine::FormatMechanismNotation(chains, mechanism.base().preset,
-                                         mechanism.platform().preset);
+  return engine::FormatMechanismNotation(chains, joint_counts, mechanism.base(),
+                                         mechanism.platform());
 }
 
 std::string GeometryLine(const engine::ShownGeometry& shown) {

@@ -116,6 +116,98 @@ void ParseLegs(std::string_view whole, const Piece& legs, MechanismSpec& spec) {
   }
 }
 
+// The words of the relation codes 1..5 between legs (mechanism-format.md).
+constexpr std::string_view kRelationWords[] = {"parallel", "perpendicular", "coaxial",
+                                               "common point", "coplanar"};
+
+// "L2.J5": leg and joint, 1-based; nullopt when `ref` is not one.
+std::optional<std::pair<int, int>> JointRefOf(std::string_view ref) {
+  if (ref.size() < 5 || ref[0] != 'L') return std::nullopt;
+  const std::size_t dot = ref.find(".J");
+  if (dot == std::string_view::npos) return std::nullopt;
+  const int leg = CountOf(ref.substr(1, dot - 1));
+  const std::string_view joint_digits = ref.substr(dot + 2);
+  int joint = 0;
+  if (joint_digits.empty() || joint_digits.size() > 2) return std::nullopt;
+  for (char c : joint_digits) {
+    if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+    joint = joint * 10 + (c - '0');
+  }
+  if (leg < 1 || joint < 1) return std::nullopt;
+  return std::pair(leg, joint);
+}
+
+// A relation between legs, "L1.J1 = L2.J1 coaxial", written into the base or
+// platform matrix (k x k, made on first use).
+void AddLegRelation(const Piece& piece, MechanismSpec& spec) {
+  const std::size_t equals = piece.text.find('=');
+  const Piece left = Trim(piece.text, 0, equals);
+  const Piece right = Trim(piece.text, equals + 1, piece.text.size());
+  const std::size_t space = right.text.find(' ');
+  const std::string_view second = right.text.substr(0, space);
+  const std::string_view word =
+      space == std::string_view::npos ? std::string_view() : Trim(right.text, space, right.text.size()).text;
+  const auto a = JointRefOf(left.text);
+  const auto b = JointRefOf(second);
+  const std::size_t at = piece.offset + left.offset - 1;
+  if (!a || !b) {
+    Fail(at, fmt::format("expected a relation between legs such as 'L1.J1 = L2.J1 coaxial', "
+                         "found '{}'", piece.text));
+  }
+  const int k = static_cast<int>(spec.legs.size());
+  for (const auto& [leg, joint] : {*a, *b}) {
+    if (leg > k) Fail(at, fmt::format("L{}: the mechanism has {} legs", leg, k));
+    const int f = static_cast<int>(spec.legs[leg - 1].joints.size());
+    if (joint > f) Fail(at, fmt::format("L{}.J{}: leg {} has {} joints", leg, joint, leg, f));
+  }
+  if (a->first == b->first) Fail(at, "a relation between legs relates two different legs");
+  const int relation =
+      static_cast<int>(std::find(std::begin(kRelationWords), std::end(kRelationWords), word) -
+                       std::begin(kRelationWords)) + 1;
+  if (relation > 5) {
+    Fail(at, fmt::format("unknown relation '{}' between legs (parallel, perpendicular, coaxial, "
+                         "common point, coplanar)", word));
+  }
+  const auto last = [&spec](const std::pair<int, int>& ref) {
+    return ref.second == static_cast<int>(spec.legs[ref.first - 1].joints.size());
+  };
+  bool base = a->second == 1 && b->second == 1;
+  if (!base && !(last(*a) && last(*b))) {
+    Fail(at, fmt::format("L{}.J{} = L{}.J{}: a relation between legs joins their first joints "
+                         "(base) or their last joints (platform)",
+                         a->first, a->second, b->first, b->second));
+  }
+  Arrangement& arrangement = base ? spec.base : spec.platform;
+  if (arrangement.preset != ArrangementPreset::kMatrix) {
+    if (arrangement.preset != ArrangementPreset::kGeneral) {
+      Fail(at, fmt::format("{} given both as a preset and as relations between legs",
+                           arrangement.where));
+    }
+    arrangement.preset = ArrangementPreset::kMatrix;
+    arrangement.matrix.assign(k, std::vector<int>(k, 0));
+  }
+  int& cell = arrangement.matrix[a->first - 1][b->first - 1];
+  if (cell != 0 && cell != relation) {
+    Fail(at, fmt::format("L{} and L{}: {} relation given twice", a->first, b->first,
+                         arrangement.where));
+  }
+  cell = relation;
+  arrangement.matrix[b->first - 1][a->first - 1] = relation;
+}
+
+void AppendRelations(const Arrangement& arrangement, const std::vector<int>& joint_counts,
+                     bool last_joint, std::string& text) {
+  const auto& m = arrangement.matrix;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    for (std::size_t j = i + 1; j < m.size(); ++j) {
+      if (m[i][j] < 1 || m[i][j] > 5) continue;
+      const int ji = last_joint ? joint_counts[i] : 1;
+      const int jj = last_joint ? joint_counts[j] : 1;
+      text += fmt::format(", L{}.J{} = L{}.J{} {}", i + 1, ji, j + 1, jj, kRelationWords[m[i][j] - 1]);
+    }
+  }
+}
+
 }  // namespace
 
 MechanismSpec ParseMechanismNotation(std::string_view text) {
@@ -126,6 +218,10 @@ MechanismSpec ParseMechanismNotation(std::string_view text) {
   bool platform_seen = false;
   for (std::size_t i = 1; i < pieces.size(); ++i) {
     const Piece& piece = pieces[i];
+    if (piece.text.find('=') != std::string_view::npos) {
+      AddLegRelation(piece, spec);
+      continue;
+    }
     const std::size_t space = piece.text.find_first_of(" \t");
     const std::string_view word = piece.text.substr(0, space);
     const std::string_view name =
@@ -137,6 +233,10 @@ MechanismSpec ParseMechanismNotation(std::string_view text) {
     }
     bool& seen = base ? base_seen : platform_seen;
     if (seen) Fail(piece.offset, fmt::format("{} given twice", word));
+    if ((base ? spec.base : spec.platform).preset == ArrangementPreset::kMatrix) {
+      Fail(piece.offset, fmt::format("{} given both as a preset and as relations between legs",
+                                     word));
+    }
     seen = true;
     const std::optional<ArrangementPreset> preset = PresetFromName(std::string(name));
     if (!preset || *preset == ArrangementPreset::kMatrix) {
@@ -172,6 +272,20 @@ std::string FormatMechanismNotation(const std::vector<std::string>& chains,
   if (base != ArrangementPreset::kGeneral) text += std::string(", base ") + PresetName(base);
   if (platform != ArrangementPreset::kGeneral) {
     text += std::string(", platform ") + PresetName(platform);
+  }
+  return text;
+}
+
+std::string FormatMechanismNotation(const std::vector<std::string>& chains,
+                                    const std::vector<int>& joint_counts, const Arrangement& base,
+                                    const Arrangement& platform) {
+  const auto preset = [](const Arrangement& a) {
+    return a.preset == ArrangementPreset::kMatrix ? ArrangementPreset::kGeneral : a.preset;
+  };
+  std::string text = FormatMechanismNotation(chains, preset(base), preset(platform));
+  if (base.preset == ArrangementPreset::kMatrix) AppendRelations(base, joint_counts, false, text);
+  if (platform.preset == ArrangementPreset::kMatrix) {
+    AppendRelations(platform, joint_counts, true, text);
   }
   return text;
 }

@@ -164,6 +164,25 @@ TEST(AnalyzeCommand, ANameOfExamplesIsTheLiteratureMechanism) {
   EXPECT_EQ(std::count(neither.err.begin(), neither.err.end(), '\n'), 1);
 }
 
+// A mechanism with arrangement matrices (the Exechon's coaxial U axes and
+// parallel last axes) prints them as relations between legs, and the
+// printed notation pasted back is the same mechanism (cli-contract.md,
+// "Mixed legs").
+TEST(AnalyzeCommand, NotationWithRelationsBetweenLegsPastesBack) {
+  const auto named = testing::RunPocsynth("analyze --mechanism Exechon");
+  ASSERT_EQ(named.status, 0) << named.err;
+  const std::string ours = "; ours: ";
+  const std::size_t from = named.out.find(ours) + ours.size();
+  const std::string notation = named.out.substr(from, named.out.find(" (examples/", from) - from);
+  EXPECT_EQ(notation,
+            "R_|_R_|_P_|_R; 2||4 x2 + R*R*R-P_|_R, L1.J1 = L2.J1 coaxial, L1.J4 = L2.J4 parallel");
+  const auto file = AnalyzeJson("--mechanism Exechon");
+  const auto pasted = AnalyzeJson("--mechanism " + testing::ShellQuote(notation));
+  for (const char* key : {"dof", "poc", "loops", "overconstraints"}) {
+    EXPECT_EQ(pasted[key], file[key]) << key;
+  }
+}
+
 // The built schemes lead analyze's list (issue 26): the legs' P of 3-RPS and
 // Tsai's 3-UPU, the three UPS legs' P of the Tricept, the base R of the
 // planar 3-RRR (the literature's, examples/published.json).

@@ -65,6 +65,68 @@ TEST(MechanismNotation, FormatThenParseGivesTheSameLegs) {
   }
 }
 
+// The Exechon (examples/exechon-2-upr-spr.json): its arrangement matrices
+// print as relations between legs and read back to the same closure.
+TEST(MechanismNotation, RelationsBetweenLegsAreTheArrangementMatrices) {
+  const MechanismSpec spec = ParseMechanismNotation(
+      "R_|_R_|_P_|_R; 2||4 x2 + R*R*R-P_|_R, L1.J1 = L2.J1 coaxial, L1.J4 = L2.J4 parallel");
+  ASSERT_EQ(spec.legs.size(), 3u);
+  ASSERT_EQ(spec.base.preset, ArrangementPreset::kMatrix);
+  ASSERT_EQ(spec.platform.preset, ArrangementPreset::kMatrix);
+  EXPECT_EQ(spec.base.matrix, (std::vector<std::vector<int>>{{0, 3, 0}, {3, 0, 0}, {0, 0, 0}}));
+  EXPECT_EQ(spec.platform.matrix, (std::vector<std::vector<int>>{{0, 1, 0}, {1, 0, 0}, {0, 0, 0}}));
+  const Mechanism read(spec);
+  EXPECT_TRUE(read.closure().Coaxial(read.Global(0, 0), read.Global(1, 0)));
+  EXPECT_TRUE(read.closure().Parallel(read.Global(0, 3), read.Global(1, 3)));
+  EXPECT_FALSE(read.closure().Parallel(read.Global(0, 0), read.Global(2, 0)));
+
+  // Printed: the same text (diagonals, the joint codes, are not written).
+  MechanismSpec file = spec;
+  file.base.matrix = {{8, 3, 0}, {3, 8, 0}, {0, 0, 8}};
+  file.platform.matrix = {{8, 1, 0}, {1, 8, 0}, {0, 0, 8}};
+  const std::string text =
+      FormatMechanismNotation({"R_|_R_|_P_|_R; 2||4", "R_|_R_|_P_|_R; 2||4", "R*R*R-P_|_R"},
+                              {4, 4, 5}, file.base, file.platform);
+  EXPECT_EQ(text,
+            "R_|_R_|_P_|_R; 2||4 x2 + R*R*R-P_|_R, L1.J1 = L2.J1 coaxial, L1.J4 = L2.J4 parallel");
+  // A preset prints as before, and the preset overload still refuses a matrix.
+  EXPECT_EQ(FormatMechanismNotation({"U-P-S", "U-P-S", "U-P-S"}, {6, 6, 6},
+                                    Arrangement{ArrangementPreset::kCoplanar, {}, "base"},
+                                    Arrangement{ArrangementPreset::kGeneral, {}, "platform"}),
+            "3-U-P-S, base coplanar");
+  EXPECT_EQ(FormatMechanismNotation({"U-P-S"}, ArrangementPreset::kMatrix,
+                                    ArrangementPreset::kGeneral),
+            "");
+}
+
+TEST(MechanismNotation, RelationsBetweenLegsAreCheckedWhereWritten) {
+  const auto message = [](const std::string& text) {
+    try {
+      ParseMechanismNotation(text);
+    } catch (const InvalidMechanism& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("3-R||R, L1.J2 = L2.J1 parallel"),
+            "notation, char 9: L1.J2 = L2.J1: a relation between legs joins their first joints "
+            "(base) or their last joints (platform)");
+  EXPECT_EQ(message("3-R||R, L1.J1 = L4.J1 parallel"), "notation, char 9: L4: the mechanism has 3 legs");
+  EXPECT_EQ(message("3-R||R, L1.J1 = L2.J1 twisted"),
+            "notation, char 9: unknown relation 'twisted' between legs (parallel, perpendicular, "
+            "coaxial, common point, coplanar)");
+  EXPECT_EQ(message("3-R||R, L1.J1 = L1.J1 parallel"),
+            "notation, char 9: a relation between legs relates two different legs");
+  EXPECT_EQ(message("3-R||R, base parallel, L1.J1 = L2.J1 coaxial"),
+            "notation, char 24: base given both as a preset and as relations between legs");
+  EXPECT_EQ(message("3-R||R, L1.J1 = L2.J1 coaxial, L2.J1 = L1.J1 parallel"),
+            "notation, char 32: L2 and L1: base relation given twice");
+  EXPECT_EQ(message("3-R||R, L1.J1 = L2.J1 common point"), "no error");
+  EXPECT_EQ(message("3-R||R, L1 = L2 parallel"),
+            "notation, char 9: expected a relation between legs such as 'L1.J1 = L2.J1 "
+            "coaxial', found 'L1 = L2 parallel'");
+}
+
 TEST(MechanismNotation, ErrorsNameThePosition) {
   const auto message = [](const std::string& text) {
     try {
