@@ -18,6 +18,16 @@ std::vector<TopologyMatrix> Matrices(const MechanismSpec& spec) {
   return out;
 }
 
+// The parser's message for `text`, or "no error".
+std::string MessageOf(const std::string& text) {
+  try {
+    ParseMechanismNotation(text);
+  } catch (const InvalidMechanism& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(MechanismNotation, SymmetricLegsWithPresets) {
   const MechanismSpec spec = ParseMechanismNotation("3-R||R||R||P, base coplanar");
   ASSERT_EQ(spec.legs.size(), 3u);
@@ -100,52 +110,36 @@ TEST(MechanismNotation, RelationsBetweenLegsAreTheArrangementMatrices) {
 }
 
 TEST(MechanismNotation, RelationsBetweenLegsAreCheckedWhereWritten) {
-  const auto message = [](const std::string& text) {
-    try {
-      ParseMechanismNotation(text);
-    } catch (const InvalidMechanism& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(message("3-R||R, L1.J2 = L2.J1 parallel"),
+  EXPECT_EQ(MessageOf("3-R||R, L1.J2 = L2.J1 parallel"),
             "notation, char 9: L1.J2 = L2.J1: a relation between legs joins their first joints "
             "(base) or their last joints (platform)");
-  EXPECT_EQ(message("3-R||R, L1.J1 = L4.J1 parallel"), "notation, char 9: L4: the mechanism has 3 legs");
-  EXPECT_EQ(message("3-R||R, L1.J1 = L2.J1 twisted"),
+  EXPECT_EQ(MessageOf("3-R||R, L1.J1 = L4.J1 parallel"), "notation, char 9: L4: the mechanism has 3 legs");
+  EXPECT_EQ(MessageOf("3-R||R, L1.J1 = L2.J1 twisted"),
             "notation, char 9: unknown relation 'twisted' between legs (parallel, perpendicular, "
             "coaxial, common point, coplanar)");
-  EXPECT_EQ(message("3-R||R, L1.J1 = L1.J1 parallel"),
+  EXPECT_EQ(MessageOf("3-R||R, L1.J1 = L1.J1 parallel"),
             "notation, char 9: a relation between legs relates two different legs");
-  EXPECT_EQ(message("3-R||R, base parallel, L1.J1 = L2.J1 coaxial"),
+  EXPECT_EQ(MessageOf("3-R||R, base parallel, L1.J1 = L2.J1 coaxial"),
             "notation, char 24: base given both as a preset and as relations between legs");
-  EXPECT_EQ(message("3-R||R, L1.J1 = L2.J1 coaxial, L2.J1 = L1.J1 parallel"),
+  EXPECT_EQ(MessageOf("3-R||R, L1.J1 = L2.J1 coaxial, L2.J1 = L1.J1 parallel"),
             "notation, char 32: L2 and L1: base relation given twice");
-  EXPECT_EQ(message("3-R||R, L1.J1 = L2.J1 common point"), "no error");
-  EXPECT_EQ(message("3-R||R, L1 = L2 parallel"),
+  EXPECT_EQ(MessageOf("3-R||R, L1.J1 = L2.J1 common point"), "no error");
+  EXPECT_EQ(MessageOf("3-R||R, L1 = L2 parallel"),
             "notation, char 9: expected a relation between legs such as 'L1.J1 = L2.J1 "
             "coaxial', found 'L1 = L2 parallel'");
 }
 
 TEST(MechanismNotation, ErrorsNameThePosition) {
-  const auto message = [](const std::string& text) {
-    try {
-      ParseMechanismNotation(text);
-    } catch (const InvalidMechanism& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(message("3-U-P-S, bass coplanar"),
+  EXPECT_EQ(MessageOf("3-U-P-S, bass coplanar"),
             "notation, char 10: expected 'base PRESET' or 'platform PRESET', found 'bass coplanar'");
-  EXPECT_EQ(message("3-U-P-S, base round"),
+  EXPECT_EQ(MessageOf("3-U-P-S, base round"),
             "notation, char 10: unknown base preset 'round' (general, parallel, coplanar, "
             "concurrent, orthogonal)");
-  EXPECT_EQ(message("U-P-S x9"), "notation, char 7: expected xN with N in 1..6 after the chain");
-  EXPECT_EQ(message("7-U-P-S"), "notation, char 1: expected N-CHAIN with N in 1..6, such as 3-U-P-S");
-  EXPECT_EQ(message("U-P-S x4 + R x3"), "notation, char 12: more than 6 legs");
-  EXPECT_NE(message("3-U-Q-S").find("unknown joint letter 'Q'"), std::string::npos);
-  EXPECT_NE(message("3-U-P-S, base parallel, base parallel").find("base given twice"),
+  EXPECT_EQ(MessageOf("U-P-S x9"), "notation, char 7: expected xN with N in 1..6 after the chain");
+  EXPECT_EQ(MessageOf("7-U-P-S"), "notation, char 1: expected N-CHAIN with N in 1..6, such as 3-U-P-S");
+  EXPECT_EQ(MessageOf("U-P-S x4 + R x3"), "notation, char 12: more than 6 legs");
+  EXPECT_NE(MessageOf("3-U-Q-S").find("unknown joint letter 'Q'"), std::string::npos);
+  EXPECT_NE(MessageOf("3-U-P-S, base parallel, base parallel").find("base given twice"),
             std::string::npos);
 }
 
