@@ -13,6 +13,7 @@
 #include "engine/analysis/mechanism_analysis.h"
 #include "engine/error.h"
 #include "engine/analysis/actuation.h"
+#include "engine/analysis/motor_choice.h"
 #include "mjcf/mjcf_model.h"
 
 namespace pocsynth::cli {
@@ -28,14 +29,23 @@ int RunExport(const ExportOptions& options) {
   mjcf_options.presentation = shown.presentation;
   mjcf_options.model_name =
       mechanism.name().empty() ? NotationOf(mechanism) : mechanism.name();
-  // Motors on the best actuation scheme (a topological fact: decided on the
-  // POC route's realisation, valid for the drawn one too).
+  // Motors as engineers choose them (engine/analysis/motor_choice.h: the
+  // Tricept's three UPS lengths), else the first valid scheme; a
+  // topological fact, decided on the POC route's realisation and valid for
+  // the drawn one too.
   engine::AnalysisOptions analysis;
   analysis.numeric_check = engine::RunWhen::kNever;
   analysis.actuation = engine::RunWhen::kAlways;
   analysis.degeneracy = engine::RunWhen::kNever;
-  const engine::ActuationSchemes schemes = *engine::AnalyseMechanism(mechanism, analysis).schemes;
-  if (!schemes.schemes.empty()) mjcf_options.actuated = schemes.schemes.front();
+  const engine::MechanismAnalysis analysed = engine::AnalyseMechanism(mechanism, analysis);
+  const engine::ActuationSchemes& schemes = *analysed.schemes;
+  const std::optional<engine::MotorChoice> choice = engine::ChooseMotors(
+      mechanism, engine::ActuationAnalysis(mechanism, analysed.geometry, analysed.poc));
+  if (choice) {
+    mjcf_options.actuated = choice->joints;
+  } else if (!schemes.schemes.empty()) {
+    mjcf_options.actuated = schemes.schemes.front();
+  }
   const std::string xml = mjcf::MjcfModel(mechanism, realisation, mjcf_options);
   std::ofstream file(options.out, std::ios::binary);
   file << xml;

@@ -199,6 +199,8 @@ TEST(DrawCommand, PresentationByDefaultGenericOnRequest) {
   const auto run = RunPocsynth("export --mechanism 'Tsai 3-UPU' --mjcf -o " + ShellQuote(model));
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("; presentation realisation -> "), std::string::npos) << run.out;
+  // Motors as engineers choose them: the legs' P, as Tsai's 3-UPU is built.
+  EXPECT_NE(run.out.find("motors on L1.J3,L2.J3,L3.J3;"), std::string::npos) << run.out;
   EXPECT_NE(ReadText(shown).find("Presentation realisation: equal legs at equal angles about z"),
             std::string::npos);
   EXPECT_NE(ReadText(generic).find("Generic realisation, seed "), std::string::npos);
