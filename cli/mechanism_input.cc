@@ -127,9 +127,10 @@ void AddMechanismInputOptions(CLI::App& command, MechanismInput& input) {
   command.add_option("--platform", input.platform, "platform arrangement: preset or matrix JSON");
   command.add_option("--name", input.name, "name shown in the caption");
   command.add_option("--mechanism", input.notation,
-                     "a mechanism as query prints it: \"3-R||R||R||P, base coplanar\", or the "
-                     "name of a literature mechanism of examples/: Tricept, Exechon, 3-UPU, "
-                     "\"Agile Eye\", ...");
+                     "a mechanism as query prints it: \"3-R||R||R||P, base coplanar\", with "
+                     "relations between legs' first or last joints as \"..., L1.J1 = L2.J1 "
+                     "coaxial\", or the name of a literature mechanism of examples/: Tricept, "
+                     "Exechon, 3-UPU, \"Agile Eye\", ...");
   command.add_option("--db", input.db, "catalogue file, with --id");
   command.add_option("--id", input.id, "catalogue row id, with --db");
 }
