@@ -20,25 +20,25 @@ nlohmann::json Names(const std::vector<int>& coordinates) {
 std::optional<ParasiticReport> ParasiticOf(const engine::Mechanism& mechanism,
                                            const engine::PocResult& poc) {
   if (poc.dof == 0 || poc.t + poc.r == 0 || poc.mobility.pure) return std::nullopt;
-  const engine::ShownGeometry shown =
-      engine::ChooseGeometry(mechanism, engine::GeometryChoice::kPresentation);
   ParasiticReport report;
-  report.presentation = shown.presentation;
-  report.fallback = shown.fallback;
   if (!engine::FiniteIsFirstOrder(poc.mobility)) {
     report.motion.why = "the finite motion is not the first-order one at the reference configuration";
-  } else {
-    report.motion = engine::AnalyseParasiticMotion(mechanism, shown.realisation);
-    if (!report.motion.decided && shown.presentation) {
-      // A symmetric layout can sit near a singularity that a generic one
-      // avoids: the same facts, in the generic realisation's frame.
-      const std::string why = report.motion.why;
-      const engine::ShownGeometry generic =
-          engine::ChooseGeometry(mechanism, engine::GeometryChoice::kGeneric);
-      report.motion = engine::AnalyseParasiticMotion(mechanism, generic.realisation);
-      report.presentation = false;
-      report.fallback = fmt::format("in the presentation realisation {}", why);
-    }
+    return report;
+  }
+  const engine::ShownGeometry shown =
+      engine::ChooseGeometry(mechanism, engine::GeometryChoice::kPresentation);
+  report.presentation = shown.presentation;
+  report.fallback = shown.fallback;
+  report.motion = engine::AnalyseParasiticMotion(mechanism, shown.realisation);
+  if (!report.motion.decided && shown.presentation) {
+    // A symmetric layout can sit near a singularity that a generic one
+    // avoids: the same facts, in the generic realisation's frame.
+    const std::string why = report.motion.why;
+    const engine::ShownGeometry generic =
+        engine::ChooseGeometry(mechanism, engine::GeometryChoice::kGeneric);
+    report.motion = engine::AnalyseParasiticMotion(mechanism, generic.realisation);
+    report.presentation = false;
+    report.fallback = fmt::format("in the presentation realisation {}", why);
   }
   return report;
 }
@@ -49,9 +49,7 @@ std::string ParasiticText(const ParasiticReport& report) {
   const std::string frame =
       report.presentation
           ? "presentation realisation: base in z = 0, z up"
-          : fmt::format("generic realisation's frame; {}", report.fallback.empty()
-                                                                ? "as asked"
-                                                                : report.fallback);
+          : fmt::format("generic realisation's frame; {}", report.fallback);
   return fmt::format(
       "Parasitic motion: {} (driven: {}; x, y, z: the platform centre's translation, rx, ry, "
       "rz: the platform's rotation vector, in the {})\n",

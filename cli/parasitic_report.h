@@ -25,7 +25,7 @@ struct ParasiticReport {
 std::optional<ParasiticReport> ParasiticOf(const engine::Mechanism& mechanism,
                                            const engine::PocResult& poc);
 
-/// "Parasitic motion: x, y and rz follow rx and ry (driven: z, rx and ry; ...)".
+/// "Parasitic motion: x and y follow rx and ry (driven: z, rx and ry; ...)".
 std::string ParasiticText(const ParasiticReport& report);
 /// {"decided", "frame", "centre", "driving", "following": [{"coordinate",
 /// "on"}], "fixed", "why"}.

@@ -2,10 +2,11 @@
 // pure translations, each on the coordinates it projects on best), then
 // finite steps along the motion with the driving coordinates prescribed:
 // a coordinate moved by a step follows, whatever the order of the coupling
-// (the symmetric 3-RPS couples x, y and rz to its tilts at second order
+// (the symmetric 3-RPS couples x and y to its tilts at second order
 // only, which a first-order reading would miss).
 #include "engine/analysis/parasitic_motion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 

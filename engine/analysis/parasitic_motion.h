@@ -61,7 +61,7 @@ struct ParasiticMotion {
 /// rx ry). Decided only where the reference configuration's ranks are clear.
 ParasiticMotion AnalyseParasiticMotion(const Mechanism& mechanism, const Realisation& realisation);
 
-/// "x, y and rz follow rx and ry; z follows nothing": the followers grouped
+/// "x and y follow z, rx and ry; rz follows rx and ry" (the Tricept): the followers grouped
 /// by what they follow, in coordinate order; "none" when nothing follows.
 std::string FollowingText(const ParasiticMotion& motion);
 /// "z, rx and ry".
