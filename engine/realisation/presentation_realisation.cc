@@ -2,10 +2,11 @@
 // nonlinear part (unit vectors, parallel classes, perpendicular pairs, plane
 // normals), solved by minimum-norm Newton steps; with them fixed the points
 // (coaxial lines, common points, plane offsets) are a linear system, solved
-// by one minimum-norm correction of the start. Every residual is written for
+// by minimum-norm corrections of the start. Every residual is written for
 // every pair of a class, so that the system is invariant under turning the
 // legs of a group onto each other and its minimum-norm steps keep a
-// symmetric start symmetric.
+// symmetric start symmetric up to round-off; each step is then made exactly
+// symmetric again (SymmetriseDirections, SymmetrisePoints).
 #include "engine/realisation/presentation_realisation.h"
 
 #include <algorithm>

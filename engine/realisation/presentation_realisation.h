@@ -51,7 +51,9 @@ std::vector<LegStation> LegStations(const Mechanism& mechanism);
 /// every leg of a group turned to its station, then projected onto the
 /// closure's relations (directions by Newton steps of minimum norm, then
 /// points, which are linear). Projections of minimum norm commute with the
-/// symmetry, so equal legs stay turned copies of each other. A start that
+/// symmetry up to round-off, which the system's conditioning can amplify to
+/// ~1e-8, so every step is made symmetric again: equal legs are exact turned
+/// copies of each other. A start that
 /// shows a relation the closure does not imply has the later joint's start
 /// turned off its role direction (the same for every leg of the group), and
 /// is tried again. nullopt, with the reason in `why`, when no layout holds
