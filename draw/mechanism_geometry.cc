@@ -152,17 +152,7 @@ Realisation PlaceJoints(const Mechanism& mechanism, const Realisation& realisati
 }
 
 Realisation DisplayRealisation(const Mechanism& mechanism, const NumericOptions& options) {
-  // The seed after resampling depends only on the reference-pose ranks (an
-  // ambiguous rank resamples, the walk never does), so the check without its
-  // walk picks the realisation that the full check uses.
-  NumericOptions reference_only = options;
-  reference_only.full_cycle = false;
-  const NumericResult numeric = CheckNumerically(mechanism, reference_only);
-  Realisation realisation = RealiseGeometry(mechanism, numeric.seed);
-  if (options.random_base_frame) {
-    realisation = Transformed(realisation, RandomRigidMotion(DeriveSeed(numeric.seed, 0xf7a3e)));
-  }
-  return PlaceJoints(mechanism, realisation);
+  return DisplayGeometry(mechanism, engine::GeometryChoice::kGeneric, options).realisation;
 }
 
 engine::ShownGeometry DisplayGeometry(const Mechanism& mechanism, engine::GeometryChoice choice,
