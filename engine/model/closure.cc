@@ -341,6 +341,23 @@ void Closure::RebuildTables() {
       if (x != y) not_parallel_table_.Set(x, y);
     }
   }
+  // A line that also lies in a second plane is generic in it too: not
+  // parallel to that plane's members, nor to the plane's other such lines.
+  for (std::size_t k = 0; k < also_in_plane_.size(); ++k) {
+    const auto& [line, member] = also_in_plane_[k];
+    const int x = direction_.Find(line);
+    for (int b = 0; b < n; ++b) {
+      if (!in_plane_[b] || !plane_.Same(b, member)) continue;
+      const int y = direction_.Find(b);
+      if (x != y) not_parallel_table_.Set(x, y);
+    }
+    for (std::size_t m = k + 1; m < also_in_plane_.size(); ++m) {
+      const auto& [other, other_member] = also_in_plane_[m];
+      if (other == line || !plane_.Same(other_member, member)) continue;
+      const int y = direction_.Find(other);
+      if (x != y) not_parallel_table_.Set(x, y);
+    }
+  }
 }
 
 // Coaxial lines are one line: they share point and plane classes.
@@ -377,27 +394,51 @@ bool Closure::ParallelLinesThroughAPointAreCoaxial() {
 }
 
 // A line through a point of a plane, with its direction in the plane, lies
-// in the plane: a revolute axis that shares a common point with an axis of a
-// coplanar class and is normal to that class's normal joins the class (only
-// if it is in no other plane class: an axis belongs to at most one). Only
-// once every relation is stated (Finalize): derived earlier, the membership
-// would let a later `#` on that axis merge the two planes, so the closure
-// would depend on the order of the clauses (fuzzer: `R#R*R#R; 1||3` read
-// back from its closed matrix put R4 in the plane of R1, R2).
+// in the plane: a revolute axis that shares a common point with an axis lying
+// in a coplanar class's plane and is normal to that class's normal lies in
+// it. An axis in no plane class joins the class; an axis already in another
+// one is recorded in also_in_plane_ (two planes meet in a line; joining would
+// make them one), so that the plane's general position covers it all the
+// same: else the closure would depend on a coplanarity a stronger code hides
+// (fuzzer: `U_|_S_|_R; 3_|_6; 4_|_6; 6#5; 1_|_4; 2_|_4; 3#1; 1_|_5; 2#4`
+// closed, but its closed matrix, without the hidden `2#4`, put R4 in the
+// plane of R1, R3 and was rejected). Only once every relation is stated
+// (Finalize): derived earlier, the membership would let a later `#` on that
+// axis merge the two planes, so the closure would depend on the order of the
+// clauses (fuzzer: `R#R*R#R; 1||3` read back from its closed matrix put R4 in
+// the plane of R1, R2).
 bool Closure::LinesThroughAPointOfAPlaneJoinIt() {
   if (!assume_generic_planes_) return false;
   const std::vector<int>& point_root = scratch_point_root_;
   const int n = size();
   bool changed = false;
+  // Whether line i lies in the plane of `member`'s class.
+  auto lies_in = [&](int i, int member) {
+    if (in_plane_[i] && plane_.Same(i, member)) return true;
+    for (const auto& [line, other] : also_in_plane_) {
+      if (line == i && plane_.Same(other, member)) return true;
+    }
+    return false;
+  };
+  // Line i meets line `through`, which lies in the plane of `member`'s class.
+  auto try_join = [&](int i, int through, int member) {
+    if (!CommonPoint(i, through) || lies_in(i, member)) return;
+    if (!Perpendicular(i, n + plane_.Find(member))) return;
+    if (!in_plane_[i]) {
+      UnionPlane(i, member);
+    } else {
+      also_in_plane_.push_back({i, member});
+    }
+    changed = true;
+  };
   for (int i = 0; i < n; ++i) {
-    if (types_[i] != JointType::kRevolute || in_plane_[i] || point_root[i] < 0) continue;
+    if (types_[i] != JointType::kRevolute || point_root[i] < 0) continue;
     for (int j = 0; j < n; ++j) {
-      if (j == i || !in_plane_[j] || !CommonPoint(i, j)) continue;
-      if (Perpendicular(i, n + plane_.Find(j))) {
-        UnionPlane(i, j);
-        changed = true;
-        break;
-      }
+      if (j != i && in_plane_[j]) try_join(i, j, j);
+    }
+    for (std::size_t k = 0; k < also_in_plane_.size(); ++k) {
+      const auto [line, member] = also_in_plane_[k];
+      if (line != i) try_join(i, line, member);
     }
   }
   return changed;

@@ -195,6 +195,12 @@ class Closure {
   std::vector<char> in_plane_;
   std::vector<std::pair<int, int>> perpendicular_;  // direction nodes
   std::vector<std::pair<int, int>> not_parallel_;   // direction nodes
+  // (line, member): a revolute axis already in one coplanar class that also
+  // lies in the plane of `member`'s class (LinesThroughAPointOfAPlaneJoinIt).
+  // A line can lie in two planes, so it is not joined to the second class
+  // (that would make the two planes one); it only takes part in the second
+  // plane's general position. Derived in Finalize, so empty before it.
+  std::vector<std::pair<int, int>> also_in_plane_;
   // Perpendicular / known-not-parallel classes, indexed by representatives
   // as of the last RebuildTables: exact after every public call; inside
   // Saturate a union can only make them miss a pair (the surviving root's

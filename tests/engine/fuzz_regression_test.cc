@@ -110,5 +110,27 @@ TEST(FuzzRegression, PrintedChainStatesACoplanarityItsCodeHides) {
   EXPECT_EQ(ClosedMatrix(CloseLeg(ParseChain(printed, "leg 1"))), ClosedMatrix(leg));
 }
 
+// chain_parser: the chain closed, its closed matrix (which shows 2#4 and 5#6
+// as _|_) was rejected. R4 meets R3 and is normal to R2, the normal of the
+// plane of R1, R3: it lies in that plane as well as in its own with R2. In
+// both planes' general position, R6 (normal to R3 and R4) is parallel to R2,
+// so R5 (normal to R6, meeting R3) lies in that plane too, and R4, R5, both
+// normal to R1 in it, would be parallel: the S's two axes one line. Both
+// readings now reject it, for the same reason. (R4 in two planes alone is no
+// contradiction: PrintedChainStatesACoplanarityItsCodeHides has it, closed.)
+TEST(FuzzRegression, AxisInTwoPlanesIsGenericInBoth) {
+  const std::string reason = "general position within their plane contradicts";
+  for (const std::string chain :
+       {"U_|_S_|_R; 3_|_ 6; 4_|_ 6; 6#5;1_|_ 4; 2_|_ 4; 3#1;1_|_ 5; 2#4",
+        "U_|_S_|_R; 3_|_ 6; 4_|_ 6; 1_|_ 4; 2_|_ 4; 3#1; 1_|_ 5"}) {
+    try {
+      CloseLeg(ParseChain(chain, "leg 1"));
+      ADD_FAILURE() << chain << " closed";
+    } catch (const InvalidMechanism& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pocsynth::engine
