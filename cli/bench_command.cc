@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,8 @@
 #include "enumerate/job_legs.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/pipeline.h"
+#include "enumerate/symbolic_screen.h"
+#include "catalog/motion_label.h"
 
 namespace pocsynth::cli {
 
@@ -60,7 +63,15 @@ struct Measured {
          unactuated_seconds = 0;
   enumerate::PipelineSummary stored, verified;
   std::uintmax_t legs_bytes = 0, bytes = 0, verified_bytes = 0;
+  // The symbolic screen: its table's fill, one pass over the job, its tally.
+  double screen_table_seconds = 0, screen_seconds = 0;
+  int screen_codes = 0;
+  enumerate::ScreenTally screen;
 };
+
+// The first-order motions the screen's drop shares are reported for.
+constexpr std::array<std::pair<int, int>, 4> kScreenTargets = {
+    {{3, 0}, {2, 1}, {1, 2}, {0, 3}}};
 
 Measured Measure(int threads) {
   Measured m;
@@ -74,6 +85,20 @@ Measured Measure(int threads) {
   m.legs = legs.generated.size();
   const enumerate::SymmetricSource source(legs.table.summaries, kLegs, kLegs);
   m.mechanisms = source.size();
+
+  // The screen: the table once, then passes over the job until 0.2 s have
+  // gone (one pass takes about a millisecond).
+  start = std::chrono::steady_clock::now();
+  const enumerate::SymbolicScreen screen(legs.table, kLegs, kLegs, threads);
+  m.screen_table_seconds = Since(start);
+  m.screen_codes = screen.code_count();
+  int passes = 0;
+  start = std::chrono::steady_clock::now();
+  do {
+    m.screen = enumerate::TallyScreen(source, 0, source.size(), screen, threads);
+    ++passes;
+  } while (Since(start) < 0.2);
+  m.screen_seconds = Since(start) / passes;
 
   auto run = [&](bool verify, bool store, const std::string& name, bool finite = true,
                  bool actuation = true) {
@@ -127,6 +152,32 @@ Measured Measure(int threads) {
   return m;
 }
 
+// The symbolic screen's figures: rate, table, decided share, the undecided
+// by class, and per target the share of candidates the screen decides to
+// be another first-order motion.
+nlohmann::json ScreenJson(const Measured& m) {
+  const double candidates = static_cast<double>(std::max<std::uint64_t>(m.screen.candidates, 1));
+  nlohmann::json undecided = nlohmann::json::object();
+  for (int s = 1; s < engine::kSymbolicStatusCount; ++s) {
+    undecided[engine::SymbolicStatusName(static_cast<engine::SymbolicStatus>(s))] =
+        m.screen.by_status[s];
+  }
+  undecided["mixed-legs"] = m.screen.not_covered;
+  nlohmann::json other = nlohmann::json::object();
+  for (const auto& [t, r] : kScreenTargets) {
+    const std::uint64_t decided = m.screen.by_status[0];
+    other[catalog::FormatMotionLabel(t, r)] =
+        static_cast<double>(decided - m.screen.decided_by_motion[4 * t + r]) / candidates;
+  }
+  return {{"per_second", static_cast<double>(m.mechanisms) / m.screen_seconds},
+          {"pass_seconds", m.screen_seconds},
+          {"table_seconds", m.screen_table_seconds},
+          {"codes", m.screen_codes},
+          {"decided_share", static_cast<double>(m.screen.by_status[0]) / candidates},
+          {"undecided", undecided},
+          {"decided_other_motion_share", other}};
+}
+
 nlohmann::json BenchJson(const Measured& m, int threads) {
   const double candidates = static_cast<double>(m.mechanisms);
   const auto per_row = [&m](std::uintmax_t bytes, std::uint64_t rows) {
@@ -157,7 +208,8 @@ nlohmann::json BenchJson(const Measured& m, int threads) {
       {"catalogue_bytes", m.bytes},
       {"catalogue_bytes_per_row", per_row(m.bytes, m.stored.stored)},
       {"verified_catalogue_bytes_per_row", per_row(m.verified_bytes, m.verified.stored)},
-      {"peak_rss_bytes", PeakRssBytes()}};
+      {"peak_rss_bytes", PeakRssBytes()},
+      {"screen", ScreenJson(m)}};
 }
 
 void PrintHuman(const Measured& m, const nlohmann::json& out, int threads) {
@@ -179,6 +231,23 @@ void PrintHuman(const Measured& m, const nlohmann::json& out, int threads) {
               candidates / m.verify_seconds, out["verified_per_second"].get<double>(),
               m.unactuated_seconds / m.verify_seconds,
               out["verified_catalogue_bytes_per_row"].get<double>());
+  const nlohmann::json& screen = out["screen"];
+  std::printf("  symbolic screen:           %.1f M mechanisms/s (one lookup each; its table of %d "
+              "leg codes filled once in %.2f s); decided %.1f%% of the candidates, the rest "
+              "left to the analysis",
+              screen["per_second"].get<double>() / 1e6, m.screen_codes, m.screen_table_seconds,
+              100 * screen["decided_share"].get<double>());
+  bool first = true;
+  for (const auto& [name, count] : screen["undecided"].items()) {
+    std::printf("%s %s %llu", first ? " (" : ",", name.c_str(),
+                static_cast<unsigned long long>(count.get<std::uint64_t>()));
+    first = false;
+  }
+  std::printf(")\n  decided as a first-order motion other than the target (what a first-order screen drops):");
+  for (const auto& [name, share] : screen["decided_other_motion_share"].items()) {
+    std::printf(" %s %.1f%%", name.c_str(), 100 * share.get<double>());
+  }
+  std::printf(" of the candidates\n");
   std::printf("  peak RSS: %.1f MiB\n", static_cast<double>(PeakRssBytes()) / (1 << 20));
 }
 

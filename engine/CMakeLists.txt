@@ -58,6 +58,8 @@ add_library(pocsynth_engine
   numeric/screw_check.cc
   poc/leg_poc.cc
   poc/direction_names.cc
+  poc/leg_poc_code.cc
+  poc/symbolic_poc.cc
   poc/mobility.cc
   poc/arrangement_directions.cc
   analysis/actuation.cc

@@ -11,6 +11,7 @@ add_library(pocsynth_enumerate
   item_analysis.cc
   pipeline.cc
   progress_estimate.cc
+  symbolic_screen.cc
 )
 target_include_directories(pocsynth_enumerate PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(pocsynth_enumerate PUBLIC cxx_std_20)

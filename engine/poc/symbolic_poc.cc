@@ -1,0 +1,334 @@
+// The symbolic POC route: the code's subspaces placed on realised end
+// joints, intersected leg by leg as the POC procedure does.
+#include "engine/poc/symbolic_poc.h"
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "engine/check.h"
+#include "engine/error.h"
+#include "engine/model/closed_leg.h"
+#include "engine/model/leg_closure.h"
+#include "engine/model/mechanism.h"
+#include "engine/numeric/subspace.h"
+#include "engine/numeric/twist_space.h"
+#include "engine/random.h"
+#include "engine/realisation/geometric_realisation.h"
+
+namespace pocsynth::engine {
+
+const char* SymbolicStatusName(SymbolicStatus status) {
+  switch (status) {
+    case SymbolicStatus::kDecided: return "decided";
+    case SymbolicStatus::kUncodedLeg: return "uncoded-leg";
+    case SymbolicStatus::kSharedPlane: return "shared-plane";
+    case SymbolicStatus::kSharedPoint: return "shared-point";
+    case SymbolicStatus::kForcedAcrossLegs: return "forced-across-legs";
+    case SymbolicStatus::kEndsUnfit: return "ends-unfit";
+  }
+  return "?";
+}
+
+namespace {
+
+// Realised relations hold to ~1e-12; unrelated directions of a generic
+// realisation stay 1e-3 apart (kGenericAngleTolerance).
+constexpr double kExact = 1e-9;
+constexpr double kApart = 1e-4;
+
+Eigen::Vector3d RandomUnit(Random& random) {
+  Eigen::Vector3d v;
+  do {
+    v = {random.Normal(), random.Normal(), random.Normal()};
+  } while (v.norm() < 1e-3);
+  return v.normalized();
+}
+
+bool Holds(const Eigen::Vector3d& d, const Eigen::Vector3d& reference, Bearing bearing) {
+  const double sine = d.cross(reference).norm();
+  const double cosine = std::abs(d.dot(reference));
+  switch (bearing) {
+    case Bearing::kParallel: return sine < kExact;
+    case Bearing::kPerpendicular: return cosine < kExact;
+    case Bearing::kGeneric: return sine > kApart && cosine > kApart;
+  }
+  return false;
+}
+
+// A direction of `code` on the end directions a, b of one leg: fixed where
+// the bearings fix it, else a random one of those they allow. nullopt where
+// the realised a, b do not fit the code (a || b although the leg has them
+// apart).
+std::optional<Eigen::Vector3d> Place(const DirectionCode& code, const Axis& first,
+                                     const Axis& last, EndShape shape, Random& random) {
+  if (!shape.parallel && first.direction.cross(last.direction).norm() < kApart) {
+    return std::nullopt;
+  }
+  const std::vector<Eigen::Vector3d> directions = EndReferences(first, last, shape);
+  std::vector<std::pair<Eigen::Vector3d, Bearing>> references;
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    if (!directions[i].allFinite()) return std::nullopt;
+    references.push_back({directions[i], code.to[i]});
+  }
+  std::vector<Eigen::Vector3d> normal_to;
+  std::optional<Eigen::Vector3d> d;
+  for (const auto& [reference, bearing] : references) {
+    if (bearing == Bearing::kParallel) d = reference;
+    if (bearing == Bearing::kPerpendicular) normal_to.push_back(reference);
+  }
+  for (std::size_t i = 0; !d && i < normal_to.size(); ++i) {
+    for (std::size_t j = i + 1; !d && j < normal_to.size(); ++j) {
+      const Eigen::Vector3d cross = normal_to[i].cross(normal_to[j]);
+      if (cross.norm() > kApart) d = cross.normalized();
+    }
+  }
+  if (!d) {
+    Eigen::Vector3d v = RandomUnit(random);
+    // Normal to one reference (several, all parallel: the same one).
+    if (!normal_to.empty()) v -= v.dot(normal_to[0]) * normal_to[0];
+    if (v.norm() < 1e-3) return std::nullopt;
+    d = v.normalized();
+  }
+  for (const auto& [reference, bearing] : references) {
+    if (!Holds(*d, reference, bearing)) return std::nullopt;
+  }
+  return d;
+}
+
+std::optional<Subspace3> PlaceSubspace(const SubspaceCode& code, const Axis& first,
+                                       const Axis& last, EndShape shape, Random& random) {
+  if (code.dim == 0) return Subspace3();
+  if (code.dim == 3) return Subspace3::Full();
+  const std::optional<Eigen::Vector3d> d = Place(code.direction, first, last, shape, random);
+  if (!d) return std::nullopt;
+  if (code.dim == 1) return Subspace3::Span(std::vector<Eigen::Vector3d>{*d});
+  // The plane normal to d.
+  const Eigen::Vector3d u = d->unitOrthogonal();
+  return Subspace3::Span(std::vector<Eigen::Vector3d>{u, d->cross(u)});
+}
+
+Eigen::Matrix3d Cross(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d m;
+  m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  return m;
+}
+
+Eigen::Matrix<double, 6, 1> Twist(const Eigen::Vector3d& w, const Eigen::Vector3d& v) {
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << w, v;
+  return twist;
+}
+
+// The twist of an end joint: a rotation about its line, or a translation.
+Eigen::Matrix<double, 6, 1> JointTwist(JointType type, const Axis& axis) {
+  if (type == JointType::kPrismatic) return Twist(Eigen::Vector3d::Zero(), axis.direction);
+  return Twist(axis.direction, axis.point.cross(axis.direction));
+}
+
+// A leg of `code` on the end joints `first`, `last`: its pure translations
+// `t` and rotation directions `r` placed there, and twists in general
+// position otherwise, except that the end joints' own twists are in it (as
+// in any leg) and, for a leg with a centre, every rotation is about one
+// point (chosen in general position where the end joints' twists allow it,
+// or at their meeting point). nullopt where no such leg fits the ends.
+std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
+                                   const Subspace3& r, const Axis& first, const Axis& last,
+                                   Random& random) {
+  const EndCode& ends = code.ends;
+  std::vector<Eigen::Matrix<double, 6, 1>> twists;
+  for (int k = 0; k < t.dim(); ++k) twists.push_back(Twist(Eigen::Vector3d::Zero(), t.basis().col(k)));
+  if (code.centre != Centre::kNone && r.dim() > 0) {
+    const Eigen::Matrix3d q = Eigen::Matrix3d::Identity() - t.basis() * t.basis().transpose();
+    Eigen::Vector3d c;
+    if (code.centre == Centre::kAtMeet) {
+      Eigen::Matrix<double, 3, 2> m;
+      m << first.direction, -last.direction;
+      const Eigen::Vector2d s = m.completeOrthogonalDecomposition().solve(last.point - first.point);
+      c = first.point + s[0] * first.direction;
+    } else {
+      // c with Q((c - p) x u) = 0 for each revolute end joint (p, u): its
+      // rotation is one of the leg's; the rest of c in general position.
+      std::vector<const Axis*> revolute;
+      if (ends.first == JointType::kRevolute) revolute.push_back(&first);
+      if (!ends.one_joint && ends.last == JointType::kRevolute) revolute.push_back(&last);
+      Eigen::MatrixXd system =
+          Eigen::MatrixXd::Zero(3 * std::max<std::size_t>(1, revolute.size()), 3);
+      Eigen::VectorXd target = Eigen::VectorXd::Zero(system.rows());
+      for (std::size_t i = 0; i < revolute.size(); ++i) {
+        // (c - p) x u = -[u]x c - p x u, so Q [u]x c = -Q (p x u).
+        system.middleRows<3>(3 * i) = q * Cross(revolute[i]->direction);
+        target.segment<3>(3 * i) = -q * revolute[i]->point.cross(revolute[i]->direction);
+      }
+      // Rank at a relative 1e-9 (design.md section 4: not machine epsilon).
+      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
+      solver.setThreshold(1e-9);
+      solver.compute(system);
+      const Eigen::Vector3d particular = solver.solve(target);
+      if ((system * particular - target).norm() > 1e-9) return std::nullopt;
+      // Plus a random element of the null space.
+      Eigen::Vector3d free(random.Normal(), random.Normal(), random.Normal());
+      free -= solver.pseudoInverse() * (system * free);
+      c = particular + free;
+    }
+    for (int k = 0; k < r.dim(); ++k) {
+      const Eigen::Vector3d w = r.basis().col(k);
+      twists.push_back(Twist(w, c.cross(w)));
+    }
+  } else {
+    twists.push_back(JointTwist(ends.first, first));
+    if (!ends.one_joint) twists.push_back(JointTwist(ends.last, last));
+    // Twists in general position with rotations in r until the leg has its
+    // f outputs (without a centre the leg rotates: any point is a centre of
+    // a leg without rotations).
+    for (int attempt = 0; attempt < code.joints + 2; ++attempt) {
+      Matrix6X so_far(6, twists.size());
+      for (std::size_t i = 0; i < twists.size(); ++i) so_far.col(i) = twists[i];
+      if (TwistSpace::Span(so_far).dim() >= code.joints) break;
+      Eigen::VectorXd weights(r.dim());
+      for (int i = 0; i < r.dim(); ++i) weights[i] = random.Normal();
+      const Eigen::Vector3d w = r.basis() * weights;
+      twists.push_back(Twist(w, Eigen::Vector3d(random.Normal(), random.Normal(), random.Normal())));
+    }
+  }
+  Matrix6X matrix(6, twists.size());
+  for (std::size_t i = 0; i < twists.size(); ++i) matrix.col(i) = twists[i];
+  TwistSpace space = TwistSpace::Span(matrix);
+  // The model must be a leg of the code: f independent twists, the code's
+  // translations and rotations.
+  if (space.dim() != code.joints || space.Translations().dim() != t.dim() ||
+      space.Rotations().dim() != r.dim()) {
+    return std::nullopt;
+  }
+  return space;
+}
+
+// A leg of the end joints alone, with their relations to each other. Its
+// clause closure holds all of them (a relation that a stronger one hides
+// in a matrix, as a common point hides a perpendicularity, included).
+ClosedLeg EndLeg(const EndCode& ends) {
+  LegSpec spec;
+  spec.label = "leg";
+  spec.joints = {ends.first};
+  if (!ends.one_joint) {
+    spec.joints.push_back(ends.last);
+    const std::pair<bool, Relation> relations[] = {
+        {ends.parallel, Relation::kParallel},       {ends.coaxial, Relation::kCoaxial},
+        {ends.perpendicular, Relation::kPerpendicular},
+        {ends.common_point, Relation::kCommonPoint}, {ends.coplanar, Relation::kCoplanar}};
+    for (const auto& [holds, relation] : relations) {
+      if (holds) spec.clauses.push_back({0, 1, relation, spec.label});
+    }
+  }
+  Closure clauses = LegClauseClosure(spec);
+  return ClosedLeg{ClosedMatrix(CloseLeg(spec)), std::move(spec), std::move(clauses), 0, 0};
+}
+
+// The end joints of `legs` legs `end_leg` with the presets: what the
+// arrangements relate. nullopt where they contradict each other, or make
+// end joints of different legs one line (parallel and concurrent, say),
+// which relates the legs' planes and points beyond what the code describes.
+std::optional<Mechanism> EndJoints(int legs, ArrangementPreset base, ArrangementPreset platform,
+                                   const ClosedLeg& end_leg) {
+  const std::vector<const ClosedLeg*> copies(legs, &end_leg);
+  std::optional<Mechanism> joints =
+      Mechanism::TryOf(copies, {base, {}, "base"}, {platform, {}, "platform"});
+  if (!joints) return std::nullopt;
+  const Closure& closure = joints->closure();
+  for (int i = 0; i < closure.size(); ++i) {
+    for (int j = i + 1; j < closure.size(); ++j) {
+      if (joints->RefOf(i).leg != joints->RefOf(j).leg && closure.Coaxial(i, j)) {
+        return std::nullopt;
+      }
+    }
+  }
+  return joints;
+}
+
+}  // namespace
+
+SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPreset platform,
+                                const LegPocCode& code, std::uint64_t seed) {
+  POCSYNTH_CHECK(legs >= 1 && legs <= 6);
+  SymbolicPoc out;
+  if (!code.coded()) {
+    out.status = SymbolicStatus::kUncodedLeg;
+    return out;
+  }
+  const EndCode& ends = code.ends;
+  // A joint through a point of the arrangement plane, normal to its normal,
+  // lies in it (Closure's LinesThroughAPointOfAPlaneJoinIt): a middle joint
+  // that meets the end joint can join the plane as well. Concurrent end
+  // lines all normal to the other end's one direction (a _|_ b, that end
+  // parallel) lie in one plane too.
+  const auto planar = [&](ArrangementPreset end, ArrangementPreset other) {
+    return end == ArrangementPreset::kCoplanar ||
+           (end == ArrangementPreset::kConcurrent && other == ArrangementPreset::kParallel &&
+            ends.perpendicular);
+  };
+  if (legs >= 2 &&
+      ((planar(base, platform) && (ends.first_in_plane || ends.first_in_point)) ||
+       (planar(platform, base) && (ends.last_in_plane || ends.last_in_point)))) {
+    out.status = SymbolicStatus::kSharedPlane;
+    return out;
+  }
+  if (legs >= 2 && ((base == ArrangementPreset::kConcurrent && ends.first_in_point) ||
+                    (platform == ArrangementPreset::kConcurrent && ends.last_in_point))) {
+    out.status = SymbolicStatus::kSharedPoint;
+    return out;
+  }
+  if (legs >= 2 && ends.middle_fixed && base == ArrangementPreset::kParallel &&
+      platform == ArrangementPreset::kParallel) {
+    out.status = SymbolicStatus::kForcedAcrossLegs;
+    return out;
+  }
+  const ClosedLeg end_leg = EndLeg(ends);
+  const std::optional<Mechanism> joints = EndJoints(legs, base, platform, end_leg);
+  // The end joints' lines, not only their directions: an arrangement can
+  // force a point relation the closure does not derive (forced_relations.h).
+  const std::optional<Realisation> geometry =
+      joints ? TryRealiseGeometry(*joints, seed) : std::nullopt;
+  if (!geometry || !geometry->generic) {
+    out.status = SymbolicStatus::kEndsUnfit;
+    return out;
+  }
+  const EndShape shape = code.Shape();
+  Random random(seed ^ 0x5eb01c);
+  std::vector<TwistSpace> spaces;
+  for (int l = 0; l < legs; ++l) {
+    const Axis& first = geometry->axes[joints->Global(l, 0)];
+    const Axis& last = geometry->axes[joints->Global(l, joints->joint_count(l) - 1)];
+    const auto t = PlaceSubspace(code.translations, first, last, shape, random);
+    const auto r = PlaceSubspace(code.rotations, first, last, shape, random);
+    std::optional<TwistSpace> space;
+    if (t && r) space = ModelLeg(code, *t, *r, first, last, random);
+    if (!space) {
+      out.status = SymbolicStatus::kEndsUnfit;
+      return out;
+    }
+    spaces.push_back(std::move(*space));
+  }
+
+  // The POC procedure on the model twist spaces, as mobility.cc runs it:
+  // loop j joins the sub-PM of legs 1..j with leg j+1.
+  TwistSpace sub_pm = spaces[0];
+  int sum_xi = 0;
+  for (int l = 1; l < legs; ++l) {
+    const TwistSpace loop_union = TwistSpace::Sum(sub_pm, spaces[l]);
+    out.loop_xi_t[l - 1] = static_cast<std::int8_t>(loop_union.xi_t());
+    out.loop_xi_r[l - 1] = static_cast<std::int8_t>(loop_union.xi_r());
+    sum_xi += loop_union.dim();
+    out.overconstraints += 6 - loop_union.dim();
+    sub_pm = TwistSpace::Intersect(sub_pm, spaces[l]);
+  }
+  out.dof = std::max(0, legs * code.joints - sum_xi);
+  out.t = out.dof == 0 ? 0 : sub_pm.Translations().dim();
+  out.r = out.dof == 0 ? 0 : sub_pm.Rotations().dim();
+  return out;
+}
+
+}  // namespace pocsynth::engine
