@@ -118,6 +118,32 @@ bool IsCentre(const TwistSpace& space, const Eigen::Vector3d& c) {
   return true;
 }
 
+// The directions w of the space's rotations about `p`: twists (w, p x w).
+Subspace3 RotationsAbout(const TwistSpace& space, const Eigen::Vector3d& p) {
+  const auto& basis = space.basis();
+  Eigen::Matrix3d cross_p;  // [p]x
+  cross_p << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
+  const Eigen::MatrixXd conditions = basis.bottomRows<3>() - cross_p * basis.topRows<3>();
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
+  solver.setThreshold(1e-9);
+  solver.compute(conditions);
+  // The null space of the conditions, through the projector I - pinv(A) A.
+  const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(basis.cols(), basis.cols()) -
+                               solver.pseudoInverse() * conditions;
+  return Subspace3::SpanOfColumns(basis.topRows<3>() * null);
+}
+
+// The point where `joint` meets another joint of its point class.
+std::optional<Eigen::Vector3d> CommonPointOf(const Closure& closure,
+                                             const std::vector<Axis>& axes, int joint) {
+  for (int other = 0; other < closure.size(); ++other) {
+    if (other != joint && closure.CommonPoint(joint, other)) {
+      return NearestPointOfBoth(axes[joint], axes[other]);
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> EndReferences(const Axis& first, const Axis& last, EndShape shape) {
@@ -165,6 +191,7 @@ LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed) {
   }
   ends.first_in_plane = SharesAPlane(closure, 0);
   ends.last_in_plane = SharesAPlane(closure, last);
+  for (int j = 0; j < f && !ends.has_plane; ++j) ends.has_plane = SharesAPlane(closure, j);
   ends.first_in_point = SharesAPoint(closure, 0);
   ends.last_in_point = SharesAPoint(closure, last);
 
@@ -221,6 +248,22 @@ LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed) {
       code.centre = Centre::kAtMeet;
     }
   }
+  // The rotations about the end joints' common points.
+  for (const bool at_first : {true, false}) {
+    if (!(at_first ? ends.first_in_point : ends.last_in_point)) continue;
+    const std::optional<Eigen::Vector3d> point =
+        CommonPointOf(closure, geometry->axes, at_first ? 0 : last);
+    if (!point) continue;
+    const auto rotations_about =
+        CodeOf(RotationsAbout(poc.space, *point), first, last_axis, shape);
+    if (!rotations_about) {
+      code.reason = UncodedReason::kAmbiguous;
+      return code;
+    }
+    (at_first ? code.first_point_rotations : code.last_point_rotations) = *rotations_about;
+    (at_first ? code.centre_at_first_point : code.centre_at_last_point) =
+        code.centre != Centre::kNone && IsCentre(poc.space, *point);
+  }
   return code;
 }
 
@@ -233,7 +276,11 @@ std::uint64_t PackLegPocCode(const LegPocCode& code) {
   };
   auto put_subspace = [&](const SubspaceCode& s) {
     put(static_cast<std::uint64_t>(s.dim), 2);
-    for (Bearing bearing : s.direction.to) put(static_cast<std::uint64_t>(bearing), 2);
+    // Five bearings of three values in base 3: 243 < 2^8.
+    static_assert(kReferenceCount == 5);
+    std::uint64_t bearings = 0;
+    for (Bearing bearing : s.direction.to) bearings = 3 * bearings + static_cast<int>(bearing);
+    put(bearings, 8);
   };
   put(static_cast<std::uint64_t>(code.reason), 2);
   put(static_cast<std::uint64_t>(code.joints), 3);
@@ -242,12 +289,17 @@ std::uint64_t PackLegPocCode(const LegPocCode& code) {
   put(e.last == JointType::kRevolute, 1);
   for (bool flag : {e.one_joint, e.parallel, e.coaxial, e.perpendicular, e.common_point,
                     e.coplanar, e.first_in_plane, e.last_in_plane, e.first_in_point,
-                    e.last_in_point, e.middle_fixed}) {
+                    e.last_in_point, e.middle_fixed, e.has_plane}) {
     put(flag, 1);
   }
   put_subspace(code.translations);
   put_subspace(code.rotations);
   put(static_cast<std::uint64_t>(code.centre), 2);
+  put_subspace(code.first_point_rotations);
+  put_subspace(code.last_point_rotations);
+  put(code.centre_at_first_point, 1);
+  put(code.centre_at_last_point, 1);
+  POCSYNTH_CHECK(shift <= 64);
   return bits;
 }
 

@@ -86,6 +86,8 @@ struct EndCode {
   /// joints of all legs are parallel, which the closure does not derive
   /// (it does not know a and b apart) and the realisation forces.
   bool middle_fixed = false;
+  /// The leg has a coplanar class (of two or more joints).
+  bool has_plane = false;
   friend bool operator==(const EndCode&, const EndCode&) = default;
 };
 
@@ -108,6 +110,14 @@ struct LegPocCode {
   SubspaceCode translations;  ///< the leg's pure translations
   SubspaceCode rotations;     ///< its rotation directions
   Centre centre = Centre::kNone;
+  /// Where an end joint meets other joints of the leg (EndCode::first_in_point,
+  /// last_in_point): the directions of the leg's rotations about that point
+  /// (twists (w, p x w) of the leg), and whether the point is a centre. A
+  /// concurrent arrangement makes that point the legs' common one.
+  SubspaceCode first_point_rotations;
+  SubspaceCode last_point_rotations;
+  bool centre_at_first_point = false;
+  bool centre_at_last_point = false;
   bool coded() const { return reason == UncodedReason::kCoded; }
   friend bool operator==(const LegPocCode&, const LegPocCode&) = default;
 };

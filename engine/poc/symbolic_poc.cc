@@ -112,6 +112,14 @@ std::optional<Subspace3> PlaceSubspace(const SubspaceCode& code, const Axis& fir
   return Subspace3::Span(std::vector<Eigen::Vector3d>{u, d->cross(u)});
 }
 
+// The point nearest both lines (their meeting point where they meet).
+Eigen::Vector3d NearestPoint(const Axis& first, const Axis& second) {
+  Eigen::Matrix<double, 3, 2> m;
+  m << first.direction, -second.direction;
+  const Eigen::Vector2d s = m.completeOrthogonalDecomposition().solve(second.point - first.point);
+  return 0.5 * (first.point + s[0] * first.direction + second.point + s[1] * second.direction);
+}
+
 Eigen::Matrix3d Cross(const Eigen::Vector3d& w) {
   Eigen::Matrix3d m;
   m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
@@ -132,37 +140,68 @@ Eigen::Matrix<double, 6, 1> JointTwist(JointType type, const Axis& axis) {
 
 // A leg of `code` on the end joints `first`, `last`: its pure translations
 // `t` and rotation directions `r` placed there, and twists in general
-// position otherwise, except that the end joints' own twists are in it (as
-// in any leg) and, for a leg with a centre, every rotation is about one
-// point (chosen in general position where the end joints' twists allow it,
-// or at their meeting point). nullopt where no such leg fits the ends.
+// position otherwise, except for the twists every such leg has: the end
+// joints' own, and where an arrangement makes the legs' end joints meet at
+// one point (`base_point`, `platform_point`) and the end joint meets other
+// joints of its leg there, the leg's rotations about that point. A leg with
+// a centre rotates about one point: that common point where it is the
+// centre, the end joints' meeting point where that is, else a point in
+// general position where the known twists allow. nullopt where no such leg
+// fits the ends.
 std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
                                    const Subspace3& r, const Axis& first, const Axis& last,
-                                   Random& random) {
+                                   const std::optional<Eigen::Vector3d>& base_point,
+                                   const std::optional<Eigen::Vector3d>& platform_point,
+                                   EndShape shape, Random& random) {
   const EndCode& ends = code.ends;
+  // Known rotations: (point, direction).
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> known;
+  if (ends.first == JointType::kRevolute) known.push_back({first.point, first.direction});
+  if (!ends.one_joint && ends.last == JointType::kRevolute) {
+    known.push_back({last.point, last.direction});
+  }
+  const std::pair<const std::optional<Eigen::Vector3d>*, const SubspaceCode*> about[] = {
+      {ends.first_in_point ? &base_point : nullptr, &code.first_point_rotations},
+      {ends.last_in_point ? &platform_point : nullptr, &code.last_point_rotations}};
+  for (const auto& [point, rotations] : about) {
+    if (point == nullptr || !point->has_value()) continue;
+    const std::optional<Subspace3> directions =
+        PlaceSubspace(*rotations, first, last, shape, random);
+    if (!directions) return std::nullopt;
+    for (int k = 0; k < directions->dim(); ++k) {
+      known.push_back({**point, directions->basis().col(k)});
+    }
+  }
+
   std::vector<Eigen::Matrix<double, 6, 1>> twists;
   for (int k = 0; k < t.dim(); ++k) twists.push_back(Twist(Eigen::Vector3d::Zero(), t.basis().col(k)));
+  for (const auto& [point, direction] : known) twists.push_back(Twist(direction, point.cross(direction)));
+  if (ends.first == JointType::kPrismatic) twists.push_back(JointTwist(ends.first, first));
+  if (!ends.one_joint && ends.last == JointType::kPrismatic) {
+    twists.push_back(JointTwist(ends.last, last));
+  }
   if (code.centre != Centre::kNone && r.dim() > 0) {
     const Eigen::Matrix3d q = Eigen::Matrix3d::Identity() - t.basis() * t.basis().transpose();
     Eigen::Vector3d c;
-    if (code.centre == Centre::kAtMeet) {
+    if (code.centre_at_first_point && ends.first_in_point && base_point) {
+      c = *base_point;
+    } else if (code.centre_at_last_point && ends.last_in_point && platform_point) {
+      c = *platform_point;
+    } else if (code.centre == Centre::kAtMeet) {
       Eigen::Matrix<double, 3, 2> m;
       m << first.direction, -last.direction;
       const Eigen::Vector2d s = m.completeOrthogonalDecomposition().solve(last.point - first.point);
       c = first.point + s[0] * first.direction;
     } else {
-      // c with Q((c - p) x u) = 0 for each revolute end joint (p, u): its
-      // rotation is one of the leg's; the rest of c in general position.
-      std::vector<const Axis*> revolute;
-      if (ends.first == JointType::kRevolute) revolute.push_back(&first);
-      if (!ends.one_joint && ends.last == JointType::kRevolute) revolute.push_back(&last);
-      Eigen::MatrixXd system =
-          Eigen::MatrixXd::Zero(3 * std::max<std::size_t>(1, revolute.size()), 3);
+      // c with Q((c - p) x u) = 0 for each known rotation (p, u): it is one
+      // of the leg's; the rest of c in general position.
+      Eigen::MatrixXd system = Eigen::MatrixXd::Zero(3 * std::max<std::size_t>(1, known.size()), 3);
       Eigen::VectorXd target = Eigen::VectorXd::Zero(system.rows());
-      for (std::size_t i = 0; i < revolute.size(); ++i) {
+      for (std::size_t i = 0; i < known.size(); ++i) {
+        const auto& [p, u] = known[i];
         // (c - p) x u = -[u]x c - p x u, so Q [u]x c = -Q (p x u).
-        system.middleRows<3>(3 * i) = q * Cross(revolute[i]->direction);
-        target.segment<3>(3 * i) = -q * revolute[i]->point.cross(revolute[i]->direction);
+        system.middleRows<3>(3 * i) = q * Cross(u);
+        target.segment<3>(3 * i) = -q * p.cross(u);
       }
       // Rank at a relative 1e-9 (design.md section 4: not machine epsilon).
       Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
@@ -180,8 +219,6 @@ std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
       twists.push_back(Twist(w, c.cross(w)));
     }
   } else {
-    twists.push_back(JointTwist(ends.first, first));
-    if (!ends.one_joint) twists.push_back(JointTwist(ends.last, last));
     // Twists in general position with rotations in r until the leg has its
     // f outputs (without a centre the leg rotates: any point is a centre of
     // a leg without rotations).
@@ -263,12 +300,13 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
   // A joint through a point of the arrangement plane, normal to its normal,
   // lies in it (Closure's LinesThroughAPointOfAPlaneJoinIt): a middle joint
   // that meets the end joint can join the plane as well. Concurrent end
-  // lines all normal to the other end's one direction (a _|_ b, that end
-  // parallel) lie in one plane too.
+  // lines whose directions are all normal to one direction lie in one plane
+  // too: a _|_ b with the other end parallel, or a || b with it coplanar.
   const auto planar = [&](ArrangementPreset end, ArrangementPreset other) {
     return end == ArrangementPreset::kCoplanar ||
-           (end == ArrangementPreset::kConcurrent && other == ArrangementPreset::kParallel &&
-            ends.perpendicular);
+           (end == ArrangementPreset::kConcurrent &&
+            ((other == ArrangementPreset::kParallel && ends.perpendicular) ||
+             (other == ArrangementPreset::kCoplanar && ends.parallel)));
   };
   if (legs >= 2 &&
       ((planar(base, platform) && (ends.first_in_plane || ends.first_in_point)) ||
@@ -276,8 +314,26 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
     out.status = SymbolicStatus::kSharedPlane;
     return out;
   }
-  if (legs >= 2 && ((base == ArrangementPreset::kConcurrent && ends.first_in_point) ||
-                    (platform == ArrangementPreset::kConcurrent && ends.last_in_point))) {
+  // Points the arrangements share that the code does not see:
+  // - both ends concurrent and a plane of the leg through an end joint (the
+  //   realisation can force the two common points into one: three planes
+  //   each through both, forced_relations.h), or a || b with an end joint
+  //   meeting others of its leg;
+  // - a concurrent end with a || b and a plane in the leg (the realisation
+  //   can force the ends coaxial);
+  // - a concurrent end whose joint meets others of its leg, the other end
+  //   parallel: middle joints through the common point normal to (or along)
+  //   the shared direction lie in one plane (or on one line) in all legs.
+  const bool base_concurrent = base == ArrangementPreset::kConcurrent;
+  const bool platform_concurrent = platform == ArrangementPreset::kConcurrent;
+  const bool in_point = ends.first_in_point || ends.last_in_point;
+  const bool shared_point =
+      (base_concurrent && platform_concurrent &&
+       (ends.first_in_plane || ends.last_in_plane || (ends.parallel && in_point))) ||
+      ((base_concurrent || platform_concurrent) && ends.parallel && ends.has_plane) ||
+      (base_concurrent && platform == ArrangementPreset::kParallel && ends.first_in_point) ||
+      (platform_concurrent && base == ArrangementPreset::kParallel && ends.last_in_point);
+  if (legs >= 2 && shared_point) {
     out.status = SymbolicStatus::kSharedPoint;
     return out;
   }
@@ -298,6 +354,17 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
   }
   const EndShape shape = code.Shape();
   Random random(seed ^ 0x5eb01c);
+  // The legs' common points under concurrent arrangements.
+  const auto common_point = [&](ArrangementPreset preset,
+                                bool last_joint) -> std::optional<Eigen::Vector3d> {
+    if (legs < 2 || preset != ArrangementPreset::kConcurrent) return std::nullopt;
+    const auto axis = [&](int l) -> const Axis& {
+      return geometry->axes[joints->Global(l, last_joint ? joints->joint_count(l) - 1 : 0)];
+    };
+    return NearestPoint(axis(0), axis(1));
+  };
+  const std::optional<Eigen::Vector3d> base_point = common_point(base, false);
+  const std::optional<Eigen::Vector3d> platform_point = common_point(platform, true);
   std::vector<TwistSpace> spaces;
   for (int l = 0; l < legs; ++l) {
     const Axis& first = geometry->axes[joints->Global(l, 0)];
@@ -305,7 +372,9 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
     const auto t = PlaceSubspace(code.translations, first, last, shape, random);
     const auto r = PlaceSubspace(code.rotations, first, last, shape, random);
     std::optional<TwistSpace> space;
-    if (t && r) space = ModelLeg(code, *t, *r, first, last, random);
+    if (t && r) {
+      space = ModelLeg(code, *t, *r, first, last, base_point, platform_point, shape, random);
+    }
     if (!space) {
       out.status = SymbolicStatus::kEndsUnfit;
       return out;

@@ -37,8 +37,9 @@ enum class SymbolicStatus : std::uint8_t {
   /// plane) on an end joint that shares a plane or a point with other joints
   /// of its leg: the arrangement plane may then hold middle joints too.
   kSharedPlane,
-  /// A concurrent arrangement on an end joint that shares a common point
-  /// with other joints of its leg: middle joints of all legs then meet.
+  /// A concurrent arrangement with a plane of the leg that the common point
+  /// relates across legs (EvaluateSymbolicPoc lists the cases): the
+  /// realisation can force points or lines into one.
   kSharedPoint,
   /// Both arrangements parallel and a middle joint whose direction the end
   /// joints fix (EndCode::middle_fixed): the realisation forces those

@@ -30,8 +30,8 @@ LegPocCode CodeOf(const std::string& chain) {
 }
 
 // Every symmetric published mechanism (equal legs, preset arrangements):
-// where the codes decide, the published DOF, t and r (examples/published.json,
-// with the source of each); else a named class. The published figures are
+// the published DOF, t and r (examples/published.json, with the source of
+// each) where the codes decide, which they do on all 22. The published figures are
 // of the finite motion, which is the first-order one on each of these.
 TEST(SymbolicPoc, DecidesThePublishedSymmetricMechanisms) {
   std::ifstream in(std::string(POCSYNTH_TEST_DATA_DIR) + "/../../examples/published.json");
@@ -64,7 +64,7 @@ TEST(SymbolicPoc, DecidesThePublishedSymmetricMechanisms) {
     EXPECT_EQ(symbolic.r, expected["r"].get<int>());
   }
   EXPECT_EQ(symmetric, 22);
-  EXPECT_GE(decided, 19);  // measured 2026-12-25
+  EXPECT_EQ(decided, 22);  // measured 2026-12-25: every one
 }
 
 }  // namespace

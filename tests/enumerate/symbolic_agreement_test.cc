@@ -84,18 +84,20 @@ Agreement Compare(int max_joints) {
 TEST(SymbolicAgreement, DecidedRowsOfTheFourJointJobEqualTheTwistSpaceRoute) {
   const Agreement a = Compare(4);
   EXPECT_EQ(a.disagreeing, 0u) << "first: " << a.first_disagreement;
-  // Measured when the route landed (2026-12-25): 45 624 of 60 311 decided.
+  // Measured when the route landed (2026-12-25): 47 809 of 60 311 decided.
   EXPECT_EQ(a.valid, 60311u);
-  EXPECT_GE(a.decided, 45000u);
+  EXPECT_GE(a.decided, 47809u);
 }
 
 TEST(SymbolicAgreement, DecidedRowsOfTheFiveJointJobEqualTheTwistSpaceRoute) {
   if (std::getenv("POCSYNTH_LONG_TESTS") == nullptr) {
-    GTEST_SKIP() << "1.3 M candidates take a minute: set POCSYNTH_LONG_TESTS=1";
+    GTEST_SKIP() << "1.3 M candidates take a minute or so: set POCSYNTH_LONG_TESTS=1";
   }
   const Agreement a = Compare(5);
   EXPECT_EQ(a.disagreeing, 0u) << "first: " << a.first_disagreement;
-  EXPECT_GE(a.decided, 720000u);
+  // Measured when the route landed (2026-12-25): 755 741 of 967 125.
+  EXPECT_EQ(a.valid, 967125u);
+  EXPECT_GE(a.decided, 755741u);
 }
 
 }  // namespace
