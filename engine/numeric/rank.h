@@ -31,4 +31,11 @@ struct RankDecision {
 RankDecision DecideRank(const Eigen::Ref<const Eigen::VectorXd>& singular_values, double scale,
                         double tolerance = kRankTolerance, double min_gap = kMinRankGap);
 
+/// By SVD with the cut kRankTolerance * max(s_0, 1) (absolute for a matrix
+/// of round-off, where a relative cut would keep the round-off): a basis of
+/// the null space of `m` (its columns' count), and the minimum-norm least-
+/// squares solution of m x = b.
+Eigen::MatrixXd NullSpace(const Eigen::MatrixXd& m);
+Eigen::VectorXd MinimumNormSolution(const Eigen::MatrixXd& m, const Eigen::VectorXd& b);
+
 }  // namespace pocsynth::engine

@@ -11,6 +11,7 @@
 
 #include "engine/check.h"
 #include "engine/model/mechanism.h"
+#include "engine/numeric/rank.h"
 #include "engine/numeric/twist_space.h"
 #include "engine/poc/leg_poc.h"
 #include "engine/realisation/geometric_realisation.h"
@@ -81,28 +82,15 @@ std::pair<Eigen::Vector3d, double> CentreOf(const TwistSpace& space) {
   for (int k = 0; k < r; ++k) {
     const Eigen::Vector3d w = rotations.basis().col(k);
     // A twist of the space whose angular part is w.
-    const Eigen::VectorXd x = basis.topRows<3>().completeOrthogonalDecomposition().solve(w);
+    const Eigen::VectorXd x = MinimumNormSolution(basis.topRows<3>(), w);
     const Eigen::Vector3d v = basis.bottomRows<3>() * x;
     Eigen::Matrix3d cross_w;  // [w]x
     cross_w << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
     system.middleRows<3>(3 * k) = q * cross_w;
     target.segment<3>(3 * k) = -q * v;
   }
-  // Rank at a relative 1e-9 (design.md section 4: not machine epsilon).
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
-  solver.setThreshold(1e-9);
-  solver.compute(system);
-  const Eigen::Vector3d c = solver.solve(target);
+  const Eigen::Vector3d c = MinimumNormSolution(system, target);
   return {c, (system * c - target).norm()};
-}
-
-// The point nearest both lines (their meeting point where they meet).
-Eigen::Vector3d NearestPointOfBoth(const Axis& first, const Axis& second) {
-  Eigen::Matrix<double, 3, 2> m;
-  m << first.direction, -second.direction;
-  const Eigen::Vector2d s =
-      m.completeOrthogonalDecomposition().solve(second.point - first.point);
-  return 0.5 * (first.point + s[0] * first.direction + second.point + s[1] * second.direction);
 }
 
 bool IsCentre(const TwistSpace& space, const Eigen::Vector3d& c) {
@@ -124,12 +112,8 @@ Subspace3 RotationsAbout(const TwistSpace& space, const Eigen::Vector3d& p) {
   Eigen::Matrix3d cross_p;  // [p]x
   cross_p << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
   const Eigen::MatrixXd conditions = basis.bottomRows<3>() - cross_p * basis.topRows<3>();
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
-  solver.setThreshold(1e-9);
-  solver.compute(conditions);
-  // The null space of the conditions, through the projector I - pinv(A) A.
-  const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(basis.cols(), basis.cols()) -
-                               solver.pseudoInverse() * conditions;
+  const Eigen::MatrixXd null = NullSpace(conditions);
+  if (null.cols() == 0) return Subspace3();
   return Subspace3::SpanOfColumns(basis.topRows<3>() * null);
 }
 
@@ -137,8 +121,9 @@ Subspace3 RotationsAbout(const TwistSpace& space, const Eigen::Vector3d& p) {
 std::optional<Eigen::Vector3d> CommonPointOf(const Closure& closure,
                                              const std::vector<Axis>& axes, int joint) {
   for (int other = 0; other < closure.size(); ++other) {
-    if (other != joint && closure.CommonPoint(joint, other)) {
-      return NearestPointOfBoth(axes[joint], axes[other]);
+    // A coaxial joint meets it everywhere: the point is where another meets.
+    if (other != joint && closure.CommonPoint(joint, other) && !closure.Parallel(joint, other)) {
+      return MeetingPoint(axes[joint], axes[other]);
     }
   }
   return std::nullopt;
@@ -243,8 +228,8 @@ LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed) {
   const auto [centre, residual] = CentreOf(poc.space);
   if (residual < kExact && IsCentre(poc.space, centre)) {
     code.centre = Centre::kFree;
-    if (f > 1 && ends.common_point &&
-        IsCentre(poc.space, NearestPointOfBoth(geometry->axes[0], geometry->axes[last]))) {
+    if (f > 1 && ends.common_point && !ends.parallel &&
+        IsCentre(poc.space, MeetingPoint(geometry->axes[0], geometry->axes[last]))) {
       code.centre = Centre::kAtMeet;
     }
   }

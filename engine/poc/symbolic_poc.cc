@@ -15,6 +15,7 @@
 #include "engine/model/closed_leg.h"
 #include "engine/model/leg_closure.h"
 #include "engine/model/mechanism.h"
+#include "engine/numeric/rank.h"
 #include "engine/numeric/subspace.h"
 #include "engine/numeric/twist_space.h"
 #include "engine/random.h"
@@ -112,14 +113,6 @@ std::optional<Subspace3> PlaceSubspace(const SubspaceCode& code, const Axis& fir
   return Subspace3::Span(std::vector<Eigen::Vector3d>{u, d->cross(u)});
 }
 
-// The point nearest both lines (their meeting point where they meet).
-Eigen::Vector3d NearestPoint(const Axis& first, const Axis& second) {
-  Eigen::Matrix<double, 3, 2> m;
-  m << first.direction, -second.direction;
-  const Eigen::Vector2d s = m.completeOrthogonalDecomposition().solve(second.point - first.point);
-  return 0.5 * (first.point + s[0] * first.direction + second.point + s[1] * second.direction);
-}
-
 Eigen::Matrix3d Cross(const Eigen::Vector3d& w) {
   Eigen::Matrix3d m;
   m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
@@ -188,10 +181,7 @@ std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
     } else if (code.centre_at_last_point && ends.last_in_point && platform_point) {
       c = *platform_point;
     } else if (code.centre == Centre::kAtMeet) {
-      Eigen::Matrix<double, 3, 2> m;
-      m << first.direction, -last.direction;
-      const Eigen::Vector2d s = m.completeOrthogonalDecomposition().solve(last.point - first.point);
-      c = first.point + s[0] * first.direction;
+      c = MeetingPoint(first, last);
     } else {
       // c with Q((c - p) x u) = 0 for each known rotation (p, u): it is one
       // of the leg's; the rest of c in general position.
@@ -203,15 +193,13 @@ std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
         system.middleRows<3>(3 * i) = q * Cross(u);
         target.segment<3>(3 * i) = -q * p.cross(u);
       }
-      // Rank at a relative 1e-9 (design.md section 4: not machine epsilon).
-      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver;
-      solver.setThreshold(1e-9);
-      solver.compute(system);
-      const Eigen::Vector3d particular = solver.solve(target);
+      const Eigen::Vector3d particular = MinimumNormSolution(system, target);
       if ((system * particular - target).norm() > 1e-9) return std::nullopt;
       // Plus a random element of the null space.
-      Eigen::Vector3d free(random.Normal(), random.Normal(), random.Normal());
-      free -= solver.pseudoInverse() * (system * free);
+      const Eigen::MatrixXd null = NullSpace(system);
+      Eigen::VectorXd weights(null.cols());
+      for (int i = 0; i < null.cols(); ++i) weights[i] = random.Normal();
+      const Eigen::Vector3d free = null * weights;
       c = particular + free;
     }
     for (int k = 0; k < r.dim(); ++k) {
@@ -361,7 +349,7 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
     const auto axis = [&](int l) -> const Axis& {
       return geometry->axes[joints->Global(l, last_joint ? joints->joint_count(l) - 1 : 0)];
     };
-    return NearestPoint(axis(0), axis(1));
+    return MeetingPoint(axis(0), axis(1));
   };
   const std::optional<Eigen::Vector3d> base_point = common_point(base, false);
   const std::optional<Eigen::Vector3d> platform_point = common_point(platform, true);
