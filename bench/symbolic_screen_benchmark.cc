@@ -56,16 +56,18 @@ void BM_SymbolicScreen(benchmark::State& state) {
 BENCHMARK(BM_SymbolicScreen)->Arg(4)->Arg(5)->Threads(1)->Threads(2)->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// Filling the table of the 4-joint job (its leg table given).
+// Filling the table of a job (its leg table given): arguments max joints,
+// threads.
 void BM_SymbolicScreenTable(benchmark::State& state) {
-  const Job& job = JobOf(4);
+  const Job& job = JobOf(static_cast<int>(state.range(0)));
   for (auto _ : state) {
-    const SymbolicScreen screen(job.legs.table, 3, 3, static_cast<int>(state.range(0)));
+    const SymbolicScreen screen(job.legs.table, 3, 3, static_cast<int>(state.range(1)));
     benchmark::DoNotOptimize(screen.code_count());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(job.source.size()));
 }
-BENCHMARK(BM_SymbolicScreenTable)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SymbolicScreenTable)->Args({4, 1})->Args({4, 2})->Args({5, 2})->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pocsynth::enumerate
