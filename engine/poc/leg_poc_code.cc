@@ -233,6 +233,69 @@ LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed) {
       code.centre = Centre::kAtMeet;
     }
   }
+  // The twists of the joints in the end joints' coplanar classes, as the
+  // leg's clauses state them: a mechanism states its arrangements on those
+  // classes (which merges them with a coplanar arrangement's plane), and
+  // only then derives the lines that join a plane through a point of it
+  // (Closure::Finalize), which join the arrangement plane no more.
+  const Closure& stated = leg.clauses;
+  for (const bool at_first : {true, false}) {
+    const int end = at_first ? 0 : last;
+    if (leg.spec.joints[end] != JointType::kRevolute || !SharesAPlane(stated, end)) continue;
+    std::vector<Eigen::Matrix<double, 6, 1>> members;
+    for (int j = 0; j < f; ++j) {
+      if (j != end && !stated.Coplanar(end, j)) continue;
+      const Axis& axis = geometry->axes[j];
+      Eigen::Matrix<double, 6, 1> twist;
+      if (closure.type(j) == JointType::kPrismatic) {
+        twist << Eigen::Vector3d::Zero(), axis.direction;
+      } else {
+        twist << axis.direction, axis.point.cross(axis.direction);
+      }
+      members.push_back(twist);
+    }
+    Matrix6X matrix(6, members.size());
+    for (std::size_t i = 0; i < members.size(); ++i) matrix.col(i) = members[i];
+    const TwistSpace span = TwistSpace::Span(matrix);
+    const Eigen::Vector3d normal =
+        geometry->node_direction[closure.PlaneNormalNode(closure.PlaneClass(end))];
+    const Subspace3 translations = span.Translations();
+    const Eigen::Vector3d u = normal.unitOrthogonal();
+    const Subspace3 in_plane = Subspace3::Intersect(
+        translations, Subspace3::Span(std::vector<Eigen::Vector3d>{u, normal.cross(u)}));
+    PlaneTwists& plane = at_first ? code.first_plane : code.last_plane;
+    plane.rotations = span.Rotations().dim();
+    plane.normal_translation = translations.Contains(normal);
+    plane.holds_other_end = f > 1 && stated.Coplanar(0, last);
+    // Complete: no member derived, and none meeting a joint outside the
+    // class (that joint's line would be placed by the plane too).
+    plane.complete = true;
+    for (int j = 0; j < f; ++j) {
+      const bool member = j == end || stated.Coplanar(end, j);
+      if (closure.Coplanar(end, j) != member) plane.complete = false;
+      for (int k = 0; k < f && member; ++k) {
+        const bool outside = k != end && !stated.Coplanar(end, k);
+        if (outside && closure.CommonPoint(j, k)) plane.complete = false;
+        // The members' lines are placed in general position in the plane:
+        // a member (other than an end joint) whose direction is related to
+        // a joint outside the class is not.
+        if (outside && j != 0 && j != last &&
+            (closure.Parallel(j, k) || closure.Perpendicular(j, k))) {
+          plane.complete = false;
+        }
+      }
+    }
+    plane.in_plane.dim = in_plane.dim();
+    if (in_plane.dim() == 1) {
+      const auto in_plane_code = CodeOf(in_plane, first, last_axis, shape);
+      if (!in_plane_code) {
+        code.reason = UncodedReason::kAmbiguous;
+        return code;
+      }
+      plane.in_plane = *in_plane_code;
+    }
+  }
+
   // The rotations about the end joints' common points.
   for (const bool at_first : {true, false}) {
     if (!(at_first ? ends.first_in_point : ends.last_in_point)) continue;
@@ -252,11 +315,17 @@ LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed) {
   return code;
 }
 
-std::uint64_t PackLegPocCode(const LegPocCode& code) {
-  std::uint64_t bits = 0;
+LegPocKey PackLegPocCode(const LegPocCode& code) {
+  LegPocKey key{};
+  int word = 0;
   int shift = 0;
   auto put = [&](std::uint64_t value, int width) {
-    bits |= value << shift;
+    if (shift + width > 64) {
+      ++word;
+      shift = 0;
+    }
+    POCSYNTH_CHECK(word < 2);
+    key[word] |= value << shift;
     shift += width;
   };
   auto put_subspace = [&](const SubspaceCode& s) {
@@ -284,8 +353,14 @@ std::uint64_t PackLegPocCode(const LegPocCode& code) {
   put_subspace(code.last_point_rotations);
   put(code.centre_at_first_point, 1);
   put(code.centre_at_last_point, 1);
-  POCSYNTH_CHECK(shift <= 64);
-  return bits;
+  for (const PlaneTwists* plane : {&code.first_plane, &code.last_plane}) {
+    put(static_cast<std::uint64_t>(plane->rotations), 2);
+    put(plane->normal_translation, 1);
+    put(plane->holds_other_end, 1);
+    put(plane->complete, 1);
+    put_subspace(plane->in_plane);
+  }
+  return key;
 }
 
 }  // namespace pocsynth::engine

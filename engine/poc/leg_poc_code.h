@@ -101,6 +101,26 @@ enum class Centre : std::uint8_t {
   kAtMeet,  ///< the meeting point of the first and last joints is one
 };
 
+/// The twists of the joints in a revolute end joint's coplanar class as the
+/// leg's clauses state it (rotations about lines of that plane,
+/// translations): the dimension of their rotation directions (0 where the
+/// end joint shares no stated plane), whether they span the translation
+/// normal to the plane, and their translations in the plane. A coplanar
+/// arrangement puts those joints of every leg in its plane.
+struct PlaneTwists {
+  int rotations = 0;
+  bool normal_translation = false;
+  bool holds_other_end = false;  ///< the other end joint is in the class
+  /// The leg's closure derives no further member (a line through a point of
+  /// the plane, normal to its normal), no member meets a joint outside the
+  /// class, and no member other than an end joint has its direction related
+  /// to one outside: only then do the members, placed in general position
+  /// in the plane, tell all the plane holds.
+  bool complete = false;
+  SubspaceCode in_plane;
+  friend bool operator==(const PlaneTwists&, const PlaneTwists&) = default;
+};
+
 struct LegPocCode {
   UncodedReason reason = UncodedReason::kCoded;
   EndCode ends;
@@ -118,6 +138,8 @@ struct LegPocCode {
   SubspaceCode last_point_rotations;
   bool centre_at_first_point = false;
   bool centre_at_last_point = false;
+  PlaneTwists first_plane;
+  PlaneTwists last_plane;
   bool coded() const { return reason == UncodedReason::kCoded; }
   friend bool operator==(const LegPocCode&, const LegPocCode&) = default;
 };
@@ -127,7 +149,8 @@ struct LegPocCode {
 /// rotation directions, and their bearings on the end joints.
 LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed);
 
-/// The code in 64 bits, equal for equal codes (a table key).
-std::uint64_t PackLegPocCode(const LegPocCode& code);
+/// The code in 128 bits, equal for equal codes (a table key).
+using LegPocKey = std::array<std::uint64_t, 2>;
+LegPocKey PackLegPocCode(const LegPocCode& code);
 
 }  // namespace pocsynth::engine

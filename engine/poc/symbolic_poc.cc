@@ -141,17 +141,99 @@ Eigen::Matrix<double, 6, 1> JointTwist(JointType type, const Axis& axis) {
 // centre, the end joints' meeting point where that is, else a point in
 // general position where the known twists allow. nullopt where no such leg
 // fits the ends.
+// The arrangement's common point or plane at one end of the legs.
+struct EndArrangement {
+  std::optional<Eigen::Vector3d> point;   ///< concurrent: the legs' common point
+  std::optional<Eigen::Vector3d> normal;  ///< coplanar: the plane's normal
+};
+
+// The twists of an end joint's coplanar class (PlaneTwists) in the
+// arrangement plane of normal `normal` through the end joint `end` (and
+// `other`, the other end joint, where it is in the class): lines of the
+// plane in general position, parallel to the end joint for a normal
+// translation with one rotation direction, and the coded translations in
+// the plane. nullopt where they do not come out as coded.
+std::optional<std::vector<Eigen::Matrix<double, 6, 1>>> PlaneMembers(
+    const PlaneTwists& plane, const Axis& end, const Axis* other, const Eigen::Vector3d& normal,
+    const Axis* first_axis, const Axis* last_axis, EndShape shape, Random& random) {
+  const Eigen::Vector3d u = normal.unitOrthogonal();
+  const Eigen::Vector3d v = normal.cross(u);
+  auto in_plane = [&] { return Eigen::Vector3d(random.Normal() * u + random.Normal() * v); };
+  auto line = [&](const Eigen::Vector3d& direction) {
+    const Eigen::Vector3d point = end.point + in_plane();
+    return Twist(direction.normalized(), point.cross(direction.normalized()));
+  };
+  std::vector<Eigen::Matrix<double, 6, 1>> members = {
+      Twist(end.direction, end.point.cross(end.direction))};
+  if (other != nullptr) members.push_back(Twist(other->direction, other->point.cross(other->direction)));
+  auto span = [&] {
+    Matrix6X matrix(6, members.size());
+    for (std::size_t i = 0; i < members.size(); ++i) matrix.col(i) = members[i];
+    return TwistSpace::Span(matrix);
+  };
+  for (int attempt = 0; attempt < 3 && span().Rotations().dim() < plane.rotations; ++attempt) {
+    members.push_back(line(in_plane()));
+  }
+  if (plane.normal_translation && !span().Translations().Contains(normal)) {
+    members.push_back(line(plane.rotations == 1 ? end.direction : in_plane()));
+  }
+  if (plane.in_plane.dim == 2) {
+    members.push_back(Twist(Eigen::Vector3d::Zero(), u));
+    members.push_back(Twist(Eigen::Vector3d::Zero(), v));
+  } else if (plane.in_plane.dim == 1) {
+    // The coded direction, which the plane's normal fixes with the end
+    // joint's where the code leaves it free in the plane.
+    const std::optional<Eigen::Vector3d> placed =
+        Place(plane.in_plane.direction, *first_axis, *last_axis, shape, random);
+    if (!placed) return std::nullopt;
+    Eigen::Vector3d direction = *placed - placed->dot(normal) * normal;
+    if (direction.norm() < 1e-6) return std::nullopt;
+    members.push_back(Twist(Eigen::Vector3d::Zero(), direction.normalized()));
+  }
+  const TwistSpace made = span();
+  const Subspace3 translations = made.Translations();
+  const Subspace3 in_plane_translations = Subspace3::Intersect(
+      translations, Subspace3::Span(std::vector<Eigen::Vector3d>{u, v}));
+  if (made.Rotations().dim() != plane.rotations ||
+      translations.Contains(normal) != plane.normal_translation ||
+      in_plane_translations.dim() != plane.in_plane.dim) {
+    return std::nullopt;
+  }
+  return members;
+}
+
 std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
                                    const Subspace3& r, const Axis& first, const Axis& last,
-                                   const std::optional<Eigen::Vector3d>& base_point,
-                                   const std::optional<Eigen::Vector3d>& platform_point,
+                                   const EndArrangement& base, const EndArrangement& platform,
                                    EndShape shape, Random& random) {
   const EndCode& ends = code.ends;
+  const std::optional<Eigen::Vector3d>& base_point = base.point;
+  const std::optional<Eigen::Vector3d>& platform_point = platform.point;
   // Known rotations: (point, direction).
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> known;
   if (ends.first == JointType::kRevolute) known.push_back({first.point, first.direction});
   if (!ends.one_joint && ends.last == JointType::kRevolute) {
     known.push_back({last.point, last.direction});
+  }
+  // The joints of an end joint's plane class in a coplanar arrangement's
+  // plane: their rotations are known, their translations kept aside.
+  std::vector<Eigen::Matrix<double, 6, 1>> plane_twists;
+  const std::pair<const PlaneTwists*, std::pair<const Axis*, const EndArrangement*>> planes[] = {
+      {&code.first_plane, {&first, &base}}, {&code.last_plane, {&last, &platform}}};
+  for (const auto& [plane, where] : planes) {
+    const auto& [end, arrangement] = where;
+    if (plane->rotations == 0 || !arrangement->normal) continue;
+    const Axis* other = plane->holds_other_end ? (end == &first ? &last : &first) : nullptr;
+    const auto members =
+        PlaneMembers(*plane, *end, other, *arrangement->normal, &first, &last, shape, random);
+    if (!members) return std::nullopt;
+    for (const auto& twist : *members) {
+      if (twist.head<3>().norm() > 0.5) {
+        known.push_back({twist.head<3>().cross(twist.tail<3>()), twist.head<3>()});
+      } else {
+        plane_twists.push_back(twist);
+      }
+    }
   }
   const std::pair<const std::optional<Eigen::Vector3d>*, const SubspaceCode*> about[] = {
       {ends.first_in_point ? &base_point : nullptr, &code.first_point_rotations},
@@ -166,7 +248,7 @@ std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
     }
   }
 
-  std::vector<Eigen::Matrix<double, 6, 1>> twists;
+  std::vector<Eigen::Matrix<double, 6, 1>> twists = plane_twists;
   for (int k = 0; k < t.dim(); ++k) twists.push_back(Twist(Eigen::Vector3d::Zero(), t.basis().col(k)));
   for (const auto& [point, direction] : known) twists.push_back(Twist(direction, point.cross(direction)));
   if (ends.first == JointType::kPrismatic) twists.push_back(JointTwist(ends.first, first));
@@ -296,9 +378,20 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
             ((other == ArrangementPreset::kParallel && ends.perpendicular) ||
              (other == ArrangementPreset::kCoplanar && ends.parallel)));
   };
+  // Under a coplanar arrangement a revolute end joint's own plane class,
+  // as the leg states it and complete, is the arrangement plane, which the
+  // code's plane twists model (PlaneMembers).
+  const auto unseen = [&](ArrangementPreset end, ArrangementPreset other, bool in_plane,
+                          bool in_point, const PlaneTwists& plane) {
+    if (!planar(end, other) || !(in_plane || in_point)) return false;
+    // With the other end parallel, the plane's members take the shared
+    // direction (a middle joint along it), which the plane code leaves free.
+    return !(end == ArrangementPreset::kCoplanar && other != ArrangementPreset::kParallel &&
+             !in_point && plane.rotations > 0 && plane.complete);
+  };
   if (legs >= 2 &&
-      ((planar(base, platform) && (ends.first_in_plane || ends.first_in_point)) ||
-       (planar(platform, base) && (ends.last_in_plane || ends.last_in_point)))) {
+      (unseen(base, platform, ends.first_in_plane, ends.first_in_point, code.first_plane) ||
+       unseen(platform, base, ends.last_in_plane, ends.last_in_point, code.last_plane))) {
     out.status = SymbolicStatus::kSharedPlane;
     return out;
   }
@@ -351,8 +444,15 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
     };
     return MeetingPoint(axis(0), axis(1));
   };
-  const std::optional<Eigen::Vector3d> base_point = common_point(base, false);
-  const std::optional<Eigen::Vector3d> platform_point = common_point(platform, true);
+  const auto plane_normal = [&](ArrangementPreset preset,
+                                bool last_joint) -> std::optional<Eigen::Vector3d> {
+    if (legs < 2 || preset != ArrangementPreset::kCoplanar) return std::nullopt;
+    const Closure& closure = joints->closure();
+    const int joint = joints->Global(0, last_joint ? joints->joint_count(0) - 1 : 0);
+    return geometry->node_direction[closure.PlaneNormalNode(closure.PlaneClass(joint))];
+  };
+  const EndArrangement base_end{common_point(base, false), plane_normal(base, false)};
+  const EndArrangement platform_end{common_point(platform, true), plane_normal(platform, true)};
   std::vector<TwistSpace> spaces;
   for (int l = 0; l < legs; ++l) {
     const Axis& first = geometry->axes[joints->Global(l, 0)];
@@ -361,7 +461,7 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
     const auto r = PlaceSubspace(code.rotations, first, last, shape, random);
     std::optional<TwistSpace> space;
     if (t && r) {
-      space = ModelLeg(code, *t, *r, first, last, base_point, platform_point, shape, random);
+      space = ModelLeg(code, *t, *r, first, last, base_end, platform_end, shape, random);
     }
     if (!space) {
       out.status = SymbolicStatus::kEndsUnfit;

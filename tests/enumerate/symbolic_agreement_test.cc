@@ -84,9 +84,9 @@ Agreement Compare(int max_joints) {
 TEST(SymbolicAgreement, DecidedRowsOfTheFourJointJobEqualTheTwistSpaceRoute) {
   const Agreement a = Compare(4);
   EXPECT_EQ(a.disagreeing, 0u) << "first: " << a.first_disagreement;
-  // Measured when the route landed (2026-12-25): 47 971 of 60 311 decided.
+  // Measured when the route landed (2026-12-25): 48 325 of 60 311 decided.
   EXPECT_EQ(a.valid, 60311u);
-  EXPECT_GE(a.decided, 47971u);
+  EXPECT_GE(a.decided, 48325u);
 }
 
 TEST(SymbolicAgreement, DecidedRowsOfTheFiveJointJobEqualTheTwistSpaceRoute) {
@@ -95,9 +95,9 @@ TEST(SymbolicAgreement, DecidedRowsOfTheFiveJointJobEqualTheTwistSpaceRoute) {
   }
   const Agreement a = Compare(5);
   EXPECT_EQ(a.disagreeing, 0u) << "first: " << a.first_disagreement;
-  // Measured when the route landed (2026-12-25): 755 903 of 967 125.
+  // Measured when the route landed (2026-12-25): 758 127 of 967 125.
   EXPECT_EQ(a.valid, 967125u);
-  EXPECT_GE(a.decided, 755903u);
+  EXPECT_GE(a.decided, 758127u);
 }
 
 }  // namespace
