@@ -59,6 +59,7 @@ add_library(pocsynth_engine
   poc/leg_poc.cc
   poc/direction_names.cc
   poc/leg_poc_code.cc
+  poc/symbolic_leg_model.cc
   poc/symbolic_poc.cc
   poc/mobility.cc
   poc/arrangement_directions.cc
