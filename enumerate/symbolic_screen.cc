@@ -3,7 +3,7 @@
 #include "enumerate/symbolic_screen.h"
 
 #include <thread>
-#include <unordered_map>
+#include <map>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -32,7 +32,7 @@ SymbolicScreen::SymbolicScreen(const LegTable& table, int min_legs, int max_legs
     });
   });
   // Code ids in the order of first appearance: the same for any threads.
-  std::unordered_map<std::uint64_t, std::uint32_t> ids;
+  std::map<engine::LegPocKey, std::uint32_t> ids;
   leg_code_.reserve(n);
   for (const engine::LegPocCode& code : leg_codes) {
     const auto [it, fresh] =
