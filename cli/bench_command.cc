@@ -153,8 +153,9 @@ Measured Measure(int threads) {
 }
 
 // The symbolic screen's figures: rate, table, decided share, the undecided
-// by class, and per target the share of candidates the screen decides to
-// be another first-order motion.
+// by class, and per target the share of candidates `enumerate --target`'s
+// screen drops (decided with fewer translations or rotations than the
+// target at first order: the finite motion cannot be the target).
 nlohmann::json ScreenJson(const Measured& m) {
   const double candidates = static_cast<double>(std::max<std::uint64_t>(m.screen.candidates, 1));
   nlohmann::json undecided = nlohmann::json::object();
@@ -163,11 +164,16 @@ nlohmann::json ScreenJson(const Measured& m) {
         m.screen.by_status[s];
   }
   undecided["mixed-legs"] = m.screen.not_covered;
-  nlohmann::json other = nlohmann::json::object();
-  for (const auto& [t, r] : kScreenTargets) {
-    const std::uint64_t decided = m.screen.by_status[0];
-    other[catalog::FormatMotionLabel(t, r)] =
-        static_cast<double>(decided - m.screen.decided_by_motion[4 * t + r]) / candidates;
+  nlohmann::json dropped = nlohmann::json::object();
+  for (const auto& [target_t, target_r] : kScreenTargets) {
+    std::uint64_t count = 0;
+    for (int t = 0; t <= 3; ++t) {
+      for (int r = 0; r <= 3; ++r) {
+        if (t < target_t || r < target_r) count += m.screen.decided_by_motion[4 * t + r];
+      }
+    }
+    dropped[catalog::FormatMotionLabel(target_t, target_r)] =
+        static_cast<double>(count) / candidates;
   }
   return {{"per_second", static_cast<double>(m.mechanisms) / m.screen_seconds},
           {"pass_seconds", m.screen_seconds},
@@ -175,7 +181,7 @@ nlohmann::json ScreenJson(const Measured& m) {
           {"codes", m.screen_codes},
           {"decided_share", static_cast<double>(m.screen.by_status[0]) / candidates},
           {"undecided", undecided},
-          {"decided_other_motion_share", other}};
+          {"dropped_share", dropped}};
 }
 
 nlohmann::json BenchJson(const Measured& m, int threads) {
@@ -243,8 +249,9 @@ void PrintHuman(const Measured& m, const nlohmann::json& out, int threads) {
                 static_cast<unsigned long long>(count.get<std::uint64_t>()));
     first = false;
   }
-  std::printf(")\n  decided as a first-order motion other than the target (what a first-order screen drops):");
-  for (const auto& [name, share] : screen["decided_other_motion_share"].items()) {
+  std::printf(")\n  dropped by the screen for a target (decided with fewer translations or "
+              "rotations than the target at first order):");
+  for (const auto& [name, share] : screen["dropped_share"].items()) {
     std::printf(" %s %.1f%%", name.c_str(), 100 * share.get<double>());
   }
   std::printf(" of the candidates\n");

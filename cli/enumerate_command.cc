@@ -142,6 +142,10 @@ Job CheckedJob(const EnumerateOptions& options) {
   if (options.verify != "mobile" && options.verify != "all" && options.verify != "none") {
     throw Error(fmt::format("enumerate: --verify '{}': expected mobile, all or none", options.verify));
   }
+  if (options.screen != "on" && options.screen != "off" && options.screen != "compare") {
+    throw Error(fmt::format("enumerate: --screen '{}': expected on, off or compare",
+                            options.screen));
+  }
   if (options.threads < 0) {
     throw Error(fmt::format("enumerate: --threads {} must be 1 or more (0: every core)",
                             options.threads));
@@ -171,6 +175,9 @@ std::string ParametersJson(const EnumerateOptions& options, const Job& job) {
                                {"target", options.target},
                                {"verify", options.verify}};
   if (job.shard) parameters["shard"] = {job.shard->first, job.shard->second};
+  // A target catalogue holds only the target's rows (earlier versions stored
+  // every candidate): the key keeps such a catalogue from being resumed.
+  if (job.target) parameters["stored"] = "target motion";
   if (!options.with_legs.empty()) parameters["with_legs"] = options.with_legs;
   return parameters.dump();
 }
@@ -196,6 +203,29 @@ void PrintSummary(const EnumerateOptions& options, const enumerate::JobLegs& leg
               static_cast<unsigned long long>(summary.duplicates),
               static_cast<unsigned long long>(summary.invalid),
               static_cast<unsigned long long>(summary.verified), seconds, threads);
+  if (!options.target.empty()) {
+    const std::string target = [&] {
+      const catalog::MotionType motion = catalog::ParseMotionLabel(options.target);
+      return catalog::FormatMotionLabel(motion.t, motion.r);
+    }();
+    std::printf("this run by the target %s: %llu stored (their platform motion is %s), %llu of "
+                "another motion not stored, %llu dropped by the symbolic screen before any "
+                "realisation (their first-order POC, decided from the leg codes, has fewer "
+                "translations or rotations than %s)\n",
+                target.c_str(), static_cast<unsigned long long>(summary.stored), target.c_str(),
+                static_cast<unsigned long long>(summary.other_motion),
+                static_cast<unsigned long long>(summary.screened), target.c_str());
+  }
+  if (options.screen == "compare") {
+    std::printf("symbolic screen compared: %llu analysed mechanisms decided from the leg codes, "
+                "%llu whose first-order DOF, t, r, loop xi or overconstraints differ from the "
+                "twist-space route%s\n",
+                static_cast<unsigned long long>(summary.screen_compared),
+                static_cast<unsigned long long>(summary.screen_disagreements),
+                summary.first_disagreement
+                    ? fmt::format(" (the first: candidate {})", *summary.first_disagreement).c_str()
+                    : "");
+  }
   std::printf("this run by finite mobility: %llu mobile (finite DOF > 0); reference "
               "configuration %llu regular, %llu shaky, %llu singular; %llu undecided geometry "
               "(the relations fix no generic geometry); %llu whose declared relations no "
@@ -275,6 +305,16 @@ int Enumerate(const EnumerateOptions& options) {
                                     : options.verify == "mobile" ? RunWhen::kIfMobile
                                                                  : RunWhen::kNever;
   pipeline.stop = &g_interrupted;
+  if (job.target) pipeline.target = enumerate::MotionTarget{job.target->first, job.target->second};
+  // The screen's table (codes of every leg, one evaluation per code, leg
+  // count and preset pair) takes well under a second of a job of minutes.
+  std::optional<enumerate::SymbolicScreen> screen;
+  if ((job.target && options.screen == "on") || options.screen == "compare") {
+    screen.emplace(legs.table, job.min_legs, job.max_legs, job.threads);
+    pipeline.screen = &*screen;
+    pipeline.screen_use =
+        options.screen == "compare" ? enumerate::ScreenUse::kCompare : enumerate::ScreenUse::kDrop;
+  }
   Progress progress(*source, range.begin, range.end, pipeline.begin);
   pipeline.progress = [&progress](std::uint64_t done) { progress.Update(done); };
 

@@ -22,6 +22,10 @@ struct EnumerateOptions {
   std::string shard;
   /// Legs added to the generated ones (chain notation), e.g. "U-P-S".
   std::vector<std::string> with_legs;
+  /// The symbolic POC screen: "on" (with --target, drop the candidates it
+  /// decides cannot move as the target), "off", or "compare" (analyse every
+  /// candidate and compare the decided ones with the twist-space route).
+  std::string screen = "on";
   /// Both --legs and --max-joints were given; else the plan (legs, joints,
   /// candidates) is printed before the job starts.
   bool limits_given = true;

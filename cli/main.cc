@@ -92,8 +92,9 @@ void AddEnumerate(CLI::App& app, Commands& c) {
       "--max-joints", c.enumerate.max_joints,
       fmt::format("joints per leg, at most (1..{})", engine::kMaxLegJoints));
   c.enumerate_cmd->add_option("--target", c.enumerate.target,
-                            "target-driven synthesis with mixed legs, e.g. 1T2R (empty: every "
-                            "symmetric mechanism)");
+                            "target-driven synthesis with mixed legs, e.g. 1T2R: only the "
+                            "mechanisms whose platform motion is the target are stored (empty: "
+                            "every symmetric mechanism)");
   c.enumerate_cmd->add_option("--threads", c.enumerate.threads, "threads (0: every core)");
   c.enumerate_cmd->add_flag("--resume", c.enumerate.resume, "continue an interrupted run");
   c.enumerate_cmd->add_option("--verify", c.enumerate.verify,
@@ -104,6 +105,12 @@ void AddEnumerate(CLI::App& app, Commands& c) {
   c.enumerate_cmd->add_option("--shard", c.enumerate.shard,
                             "i/N: only part i (0-based) of N balanced parts of the job "
                             "(empty: the whole job)");
+  c.enumerate_cmd->add_option(
+      "--screen", c.enumerate.screen,
+      "symbolic POC screen: on (with --target, drop before any realisation the candidates "
+      "whose first-order POC, decided from the leg codes, has fewer translations or rotations "
+      "than the target), off, or compare (analyse every candidate and compare the decided "
+      "ones with the twist-space route)");
   Example(c.enumerate_cmd, "pocsynth enumerate --db catalogue.db --legs 3 --max-joints 4");
 
 }

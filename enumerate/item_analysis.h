@@ -13,6 +13,7 @@
 #include "engine/model/closed_leg.h"
 #include "engine/model/mechanism.h"
 #include "engine/model/topology.h"
+#include "engine/poc/symbolic_poc.h"
 #include "enumerate/leg_generator.h"
 #include "enumerate/mechanism_source.h"
 #include "enumerate/work_item.h"
@@ -39,6 +40,9 @@ enum class Outcome : std::uint8_t {
   kAnalysed,
   kInvalid,  ///< the presets contradict the legs, or no geometry exists
   kEmpty,    ///< the index holds no candidate
+  /// Dropped by the symbolic screen before any realisation: decided as a
+  /// first-order motion other than the target (pipeline.h, ScreenUse).
+  kScreened,
 };
 
 struct AnalysedItem {
@@ -49,6 +53,9 @@ struct AnalysedItem {
   std::uint64_t closure_signature = 0;
   /// What the row stores (kAnalysed only).
   engine::MechanismSummary summary;
+  /// The screen's decided result, kept for the comparison of
+  /// ScreenUse::kCompare; nullptr otherwise.
+  const engine::SymbolicPoc* symbolic = nullptr;
 };
 
 /// The mechanism of an item: references to its legs in the table (which

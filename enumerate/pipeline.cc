@@ -25,17 +25,72 @@ struct Batch {
   std::vector<AnalysedItem> items;
 };
 
-// Drops the invalid, empty and duplicate items of a batch, in order. Groups
+bool IsTarget(int t, int r, const MotionTarget& target) {
+  return t == target.t && r == target.r;
+}
+
+// A finite motion of the target needs at least its translations and
+// rotations at first order (ScreenUse::kDrop).
+bool CanBeTarget(const engine::SymbolicPoc& symbolic, const MotionTarget& target) {
+  return symbolic.t >= target.t && symbolic.r >= target.r;
+}
+
+// Whether the screen's first-order figures differ from the twist-space
+// route's in the row (enumerate_symbolic_agreement_test compares the same
+// figures against AnalyzePoc directly).
+bool Disagrees(const engine::SymbolicPoc& symbolic, const engine::MechanismSummary& row) {
+  if (symbolic.dof != row.mobility.instantaneous_dof || symbolic.t != row.mobility.instantaneous_t ||
+      symbolic.r != row.mobility.instantaneous_r ||
+      symbolic.overconstraints != row.overconstraints()) {
+    return true;
+  }
+  for (std::size_t j = 0; j < row.loop_xi.size(); ++j) {
+    if (j >= symbolic.loop_xi_t.size() ||
+        symbolic.loop_xi_t[j] + symbolic.loop_xi_r[j] != row.loop_xi[j]) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The parallel stage's work on one item: the screen's verdict where it
+// drops the item, else the full analysis.
+AnalysedItem Process(const WorkItem& item, const LegTable& table, const PipelineOptions& options) {
+  const engine::SymbolicPoc* symbolic = nullptr;
+  if (options.screen != nullptr && options.screen_use != ScreenUse::kOff) {
+    symbolic = options.screen->Find(item);
+    if (symbolic != nullptr && !symbolic->decided()) symbolic = nullptr;
+  }
+  if (symbolic != nullptr && options.screen_use == ScreenUse::kDrop && options.target &&
+      !CanBeTarget(*symbolic, *options.target)) {
+    AnalysedItem dropped;
+    dropped.item = item;
+    dropped.outcome = Outcome::kScreened;
+    return dropped;
+  }
+  AnalysedItem out = AnalyseItem(item, table, options.analysis);
+  if (options.screen_use == ScreenUse::kCompare) out.symbolic = symbolic;
+  return out;
+}
+
+// Drops the invalid, empty and duplicate items of a batch, in order, and with
+// a target the rows of another first-order motion. Groups
 // never straddle a batch boundary (kGroupAlignment), so the seen-set is
 // per group and memory stays flat.
 class Deduplicator {
  public:
+  explicit Deduplicator(std::optional<MotionTarget> target) : target_(target) {}
+
   std::vector<AnalysedItem> Filter(std::vector<AnalysedItem>&& items, PipelineSummary& summary) {
     std::vector<AnalysedItem> kept;
     kept.reserve(items.size());
     for (auto& item : items) {
       ++summary.items;
       if (item.outcome == Outcome::kEmpty) continue;
+      if (item.outcome == Outcome::kScreened) {
+        ++summary.screened;
+        continue;
+      }
       if (item.outcome == Outcome::kInvalid) {
         ++summary.invalid;
         continue;
@@ -48,8 +103,21 @@ class Deduplicator {
         ++summary.duplicates;
         continue;
       }
-      ++summary.stored;
       const engine::MechanismSummary& m = item.summary;
+      if (item.symbolic != nullptr) {
+        ++summary.screen_compared;
+        if (Disagrees(*item.symbolic, m)) {
+          ++summary.screen_disagreements;
+          if (!summary.first_disagreement) summary.first_disagreement = item.item.index;
+        }
+      }
+      // A duplicate of a row of another motion is that motion too: the
+      // signature above is kept, so that it is not counted twice.
+      if (target_ && !IsTarget(m.t, m.r, *target_)) {
+        ++summary.other_motion;
+        continue;
+      }
+      ++summary.stored;
       ++summary.by_class[static_cast<int>(m.mobility.mobility_class)];
       summary.mobile += m.dof > 0;
       summary.undecided_geometry += m.status == engine::PocStatus::kUndecidedGeometry;
@@ -69,6 +137,7 @@ class Deduplicator {
   }
 
  private:
+  std::optional<MotionTarget> target_;
   std::uint64_t group_ = ~std::uint64_t{0};
   std::unordered_set<std::uint64_t> seen_;
 };
@@ -83,7 +152,7 @@ PipelineSummary RunPipeline(const MechanismSource& source, const LegTable& table
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(std::max(1, options.threads)));
   PipelineSummary summary;
-  Deduplicator deduplicator;
+  Deduplicator deduplicator(options.target);
   std::uint64_t next = options.begin;
   const std::size_t tokens = static_cast<std::size_t>(std::max(1, options.threads)) * 16;
   // The batches in flight are owned here, not by the pipeline: when a stage
@@ -115,7 +184,7 @@ PipelineSummary RunPipeline(const MechanismSource& source, const LegTable& table
               [&](Batch* batch) {
                 batch->items.reserve(batch->end - batch->begin);
                 for (std::uint64_t i = batch->begin; i < batch->end; ++i) {
-                  batch->items.push_back(AnalyseItem(source.At(i), table, options.analysis));
+                  batch->items.push_back(Process(source.At(i), table, options));
                 }
                 return batch;
               }) &

@@ -6,10 +6,12 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "enumerate/item_analysis.h"
 #include "enumerate/mechanism_source.h"
+#include "enumerate/symbolic_screen.h"
 #include "enumerate/work_item.h"
 
 namespace pocsynth::enumerate {
@@ -31,6 +33,29 @@ class BatchSink {
                           std::uint64_t end) = 0;
 };
 
+/// A type-synthesis target (`--target`): the platform motion, t
+/// translations and r rotations, of the rows a run stores.
+struct MotionTarget {
+  int t = 0;
+  int r = 0;
+};
+
+/// What the symbolic POC screen (symbolic_screen.h) does in a run.
+enum class ScreenUse : std::uint8_t {
+  kOff,  ///< not consulted
+  /// With a target: a candidate whose first-order POC the screen decides
+  /// with fewer translations or rotations than the target is counted and
+  /// dropped before any realisation. Sound because the finite motion is a
+  /// sub-motion of the first-order one (finite t, r <= first-order t, r), so
+  /// the row would not be stored; a first-order motion larger than the
+  /// target can still move as the target (a declared relation the closure
+  /// alone breaks), so it is analysed. Without a target it changes nothing.
+  kDrop,
+  /// Every candidate is analysed; each stored row the screen decides is
+  /// compared with the twist-space route's first-order figures.
+  kCompare,
+};
+
 struct PipelineOptions {
   int threads = 1;
   std::uint64_t begin = 0;  ///< first item (a multiple of kGroupAlignment)
@@ -39,6 +64,14 @@ struct PipelineOptions {
   /// in-order writer back for long, large enough to amortise the hand-off.
   std::uint64_t batch_items = 4 * kGroupAlignment;
   AnalysisOptions analysis;
+  /// When set, only the rows whose platform motion (the finite one, the
+  /// catalogue's label) is the target are stored; the others are counted
+  /// (PipelineSummary::other_motion).
+  std::optional<MotionTarget> target;
+  /// The job's screen (not owned; it must outlive the run) and its use;
+  /// nullptr: none.
+  const SymbolicScreen* screen = nullptr;
+  ScreenUse screen_use = ScreenUse::kOff;
   /// When set and raised (e.g. by Ctrl-C), no new batch starts; the ones in
   /// flight are finished and written, so the resume point stays exact.
   const std::atomic<bool>* stop = nullptr;
@@ -70,6 +103,18 @@ struct PipelineSummary {
   std::uint64_t actuated = 0;
   std::uint64_t base_actuated = 0;
   std::uint64_t actuation_undecided = 0;
+  /// With a target: analysed mechanisms of another motion (not stored;
+  /// duplicates not counted), and candidates the screen dropped before any
+  /// realisation (ScreenUse::kDrop; duplicates counted, as nothing was
+  /// analysed to tell them).
+  std::uint64_t other_motion = 0;
+  std::uint64_t screened = 0;
+  /// ScreenUse::kCompare: stored rows the screen decided, those whose
+  /// figures differ from the twist-space route's (dof, t, r at first order,
+  /// each loop's xi, overconstraints), and the first of them.
+  std::uint64_t screen_compared = 0;
+  std::uint64_t screen_disagreements = 0;
+  std::optional<std::uint64_t> first_disagreement;
 };
 
 PipelineSummary RunPipeline(const MechanismSource& source, const LegTable& table,

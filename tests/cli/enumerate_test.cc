@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <regex>
 #include <string>
 #include <utility>
 
@@ -208,6 +210,42 @@ TEST_F(EnumerateTest, QueryJsonHasTheContractKeys) {
     ASSERT_TRUE(row.contains("numeric"));  // mobile rows are verified by default
     EXPECT_EQ(row["numeric"]["agrees"], true);
   }
+  // The human listing counts in the right number.
+  for (const auto& [limit, count] : {std::pair{"1", "\n1 mechanism\n"}, std::pair{"2", "\n2 mechanisms\n"}}) {
+    const auto text =
+        RunPocsynth("query --db " + ShellQuote(db) + " --all --poc 3T --limit " + limit);
+    EXPECT_NE(text.out.find(count), std::string::npos) << text.out;
+  }
+}
+
+TEST_F(EnumerateTest, TargetCatalogueIsTheSameWithAndWithoutTheScreen) {
+  // --target stores the target's rows only; the screen drops, before any
+  // realisation, candidates whose first-order POC has fewer rotations or
+  // translations, and the catalogue stays the same (issue 24).
+  std::map<std::string, std::string> digest;
+  for (const std::string screen : {"on", "off"}) {
+    const std::string db = Db(screen + ".db");
+    const auto run = RunPocsynth("enumerate --db " + ShellQuote(db) +
+                                 " --target 1R2T --legs 3 --max-joints 3 --screen " + screen);
+    ASSERT_EQ(run.status, 0) << run.err;
+    std::smatch dropped;
+    ASSERT_TRUE(std::regex_search(
+        run.out, dropped,
+        std::regex("by the target 2T1R: [0-9]+ stored \\(their platform motion is 2T1R\\), "
+                   "[0-9]+ of another motion not stored, ([0-9]+) dropped by the symbolic screen")))
+        << run.out;
+    EXPECT_EQ(dropped[1] == "0", screen == "off") << run.out;
+    digest[screen] = Digest(db);
+    const auto rows = Query(db, "--all");
+    EXPECT_GT(rows.size(), 10u);  // 25 at this writing
+    for (const auto& row : rows) EXPECT_EQ(row["poc"]["label"], "2T1R") << row;
+  }
+  EXPECT_EQ(digest["on"], digest["off"]);
+  const auto bad = RunPocsynth("enumerate --db " + ShellQuote(Db("bad.db")) +
+                               " --legs 3 --max-joints 2 --screen maybe");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--screen 'maybe': expected on, off or compare"), std::string::npos)
+      << bad.err;
 }
 
 TEST_F(EnumerateTest, TargetDrivenSynthesisFindsTheTricept) {
