@@ -183,16 +183,20 @@ TEST(AnalyzeCommand, NotationWithRelationsBetweenLegsPastesBack) {
   }
 }
 
-// The built schemes lead analyze's list (issue 26): the legs' P of 3-RPS and
-// Tsai's 3-UPU, the three UPS legs' P of the Tricept, the base R of the
-// planar 3-RRR (the literature's, examples/published.json).
+// The built schemes lead analyze's list (issue 26): the legs' P of 3-RPS,
+// Tsai's 3-UPU and the 6-UPS, the three UPS legs' P of the Tricept, the
+// Exechon's three P, the base P of the 3-PRS, the base R of the planar and
+// the spherical 3-RRR (the literature's, examples/published.json).
 TEST(AnalyzeActuation, TheBuiltSchemeLeadsTheList) {
   const std::pair<const char*, const char*> built[] = {
       {"3-RPS", "L1.J2,L2.J2,L3.J2"},
       {"Tsai 3-UPU", "L1.J3,L2.J3,L3.J3"},
       {"Tricept", "L1.J3,L2.J3,L3.J3"},
       {"Exechon", "L1.J3,L2.J3,L3.J4"},
-      {"Planar 3-RRR", "L1.J1,L2.J1,L3.J1"}};
+      {"Planar 3-RRR", "L1.J1,L2.J1,L3.J1"},
+      {"3-PRS", "L1.J1,L2.J1,L3.J1"},
+      {"6-UPS", "L1.J3,L2.J3,L3.J3,L4.J3,L5.J3,L6.J3"},
+      {"Spherical 3-RRR", "L1.J1,L2.J1,L3.J1"}};
   for (const auto& [name, motors] : built) {
     const auto run = testing::RunPocsynth("analyze --mechanism " + testing::ShellQuote(name));
     ASSERT_EQ(run.status, 0) << run.err;

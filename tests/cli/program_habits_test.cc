@@ -26,10 +26,13 @@ TEST(ProgramHabits, VersionPrintsTheVersion) {
 }
 
 TEST(ProgramHabits, EveryHelpShowsDefaultsAndAnExample) {
-  for (const std::string command : {"", "analyze", "enumerate", "query", "merge", "bench"}) {
+  for (const std::string command :
+       {"", "analyze", "enumerate", "query", "merge", "bench", "draw", "export", "report"}) {
     const auto result = RunPocsynth(command + " --help");
     EXPECT_EQ(result.status, 0) << command;
-    EXPECT_TRUE(std::regex_search(result.out, std::regex("Examples?:\n  pocsynth ")))
+    // Each command's examples are its own, not another command's.
+    EXPECT_TRUE(std::regex_search(
+        result.out, std::regex("Examples?:\n  pocsynth " + (command.empty() ? "" : command + " "))))
         << command << result.out;
   }
   const auto enumerate = RunPocsynth("enumerate --help").out;

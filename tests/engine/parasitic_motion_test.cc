@@ -73,6 +73,27 @@ Eigen::Vector3d PureTranslation(const MovedPose& pose) {
   return (pose.twists.bottomRows(3) * rate).normalized();
 }
 
+// The velocity of the platform centre along the motion's twist whose driving
+// rates (z, rx, ry: the centre's vertical speed and the angular velocity's
+// horizontal components) are `rates`, at the moved pose; spatial twists, so
+// the centre moves at v + w x c.
+Eigen::Vector3d CentreVelocityFor(const MovedPose& pose, const Eigen::Vector3d& rates) {
+  const Eigen::Index d = pose.twists.cols();
+  Eigen::MatrixXd centre_velocity(3, d);
+  for (Eigen::Index k = 0; k < d; ++k) {
+    const Eigen::Vector3d w = pose.twists.col(k).head<3>();
+    const Eigen::Vector3d v = pose.twists.col(k).tail<3>();
+    centre_velocity.col(k) = v + w.cross(pose.centre);
+  }
+  Eigen::MatrixXd driving(3, d);
+  driving.row(0) = centre_velocity.row(2);
+  driving.row(1) = pose.twists.row(0);
+  driving.row(2) = pose.twists.row(1);
+  const Eigen::VectorXd combination = driving.colPivHouseholderQr().solve(rates);
+  EXPECT_LT((driving * combination - rates).norm(), 1e-9);  // z, rx, ry drive it
+  return centre_velocity * combination;
+}
+
 // The normal of the plane of the motion's angular velocities (two tilts).
 Eigen::Vector3d TiltPlaneNormal(const MovedPose& pose) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> angular(Eigen::MatrixXd(pose.twists.topRows(3)),
@@ -118,6 +139,11 @@ TEST(ParasiticMotion, ThreeRpsCouplesXAndYToTheTiltsAndKeepsZeroTorsion) {
   EXPECT_GT(pose.rotation_vector.head<2>().norm(), 1e-2);
   EXPECT_LT(std::abs(pose.rotation_vector.z()), 1e-9);
   EXPECT_GT((pose.centre - motion.centre).head<2>().norm(), 1e-4);  // x, y moved
+  // x and y follow rx and ry: a tilt alone (z held) moves the centre
+  // sideways, each tilt rate by its own amount.
+  for (const Eigen::Vector3d& tilt : {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)}) {
+    EXPECT_GT(CentreVelocityFor(pose, tilt).head<2>().norm(), 1e-3) << tilt.transpose();
+  }
 }
 
 TEST(ParasiticMotion, TriceptCouplesXYToTiltsAndExtensionAndRzToTheTilts) {
@@ -136,6 +162,11 @@ TEST(ParasiticMotion, TriceptCouplesXYToTiltsAndExtensionAndRzToTheTilts) {
   const Eigen::Vector3d pure = PureTranslation(pose);
   EXPECT_GT(std::hypot(pure.x(), pure.y()), 1e-3);
   EXPECT_GT(std::hypot(TiltPlaneNormal(pose).x(), TiltPlaneNormal(pose).y()), 1e-4);
+  // x and y follow rx and ry too: a tilt alone (z held) moves the centre
+  // sideways, about the U centre of the central leg.
+  for (const Eigen::Vector3d& tilt : {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)}) {
+    EXPECT_GT(CentreVelocityFor(pose, tilt).head<2>().norm(), 1e-3) << tilt.transpose();
+  }
 }
 
 TEST(ParasiticMotion, PureTranslationsHaveNothingFollowing) {

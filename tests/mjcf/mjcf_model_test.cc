@@ -1,13 +1,17 @@
-// MJCF export of the 27 literature mechanisms, loaded by MuJoCo itself: its
-// mobility (joint DOF less the rank of the weld rows of the constraint
-// Jacobian) is the published DOF, planar and spherical mechanisms included.
+// MJCF export of every mechanism file of examples/ (the 28 literature
+// mechanisms, and two files of the same mechanisms), loaded by MuJoCo
+// itself: its mobility (joint DOF less the rank of the weld rows of the
+// constraint Jacobian) is the published DOF, planar and spherical mechanisms
+// included.
 #include "mjcf/mjcf_model.h"
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,17 +55,64 @@ struct Reference {
   int dof;
 };
 
+const std::string kExamples = std::string(POCSYNTH_TEST_DATA_DIR) + "/../../examples";
+
+nlohmann::json Load(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// What makes two mechanism files the same mechanism: their legs (count 1
+// where none is given) and arrangements (general where none is given).
+nlohmann::json MechanismOfFile(const nlohmann::json& file) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (const auto& leg : file["legs"]) {
+    legs.push_back({{"chain", leg["chain"]}, {"count", leg.value("count", 1)}});
+  }
+  return {{"legs", legs},
+          {"base", file.value("base", nlohmann::json("general"))},
+          {"platform", file.value("platform", nlohmann::json("general"))}};
+}
+
+// Every mechanism file of examples/ (what a user exports), with its
+// published DOF (examples/published.json, whose sources examples_test ties
+// to tests/data/reference_mechanisms.json); a file that published.json
+// does not list must be the same mechanism as one it lists.
 std::vector<Reference> LoadReferences() {
-  std::ifstream in(std::string(POCSYNTH_TEST_DATA_DIR) + "/reference_mechanisms.json");
-  const auto doc = nlohmann::json::parse(in);
+  const auto published = Load(kExamples + "/published.json");
+  std::map<std::string, int> dof_of_file;
+  std::vector<std::pair<nlohmann::json, int>> dof_of_mechanism;
+  for (const auto& entry : published) {
+    const std::string file = entry["file"];
+    dof_of_file[file] = entry["dof"];
+    dof_of_mechanism.push_back({MechanismOfFile(Load(kExamples + "/" + file)), entry["dof"]});
+  }
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".json" && name != "published.json") files.push_back(name);
+  }
+  std::sort(files.begin(), files.end());
   std::vector<Reference> refs;
-  for (const auto& entry : doc) {
-    nlohmann::json file = {{"name", entry["name"]}, {"legs", entry["legs"]}};
-    if (entry.contains("base")) file["base"] = entry["base"];
-    if (entry.contains("platform")) file["platform"] = entry["platform"];
-    refs.push_back({entry["name"], file.dump(), entry["dof"]});
+  for (const std::string& file : files) {
+    const auto doc = Load(kExamples + "/" + file);
+    int dof = -1;
+    if (dof_of_file.count(file) != 0) {
+      dof = dof_of_file[file];
+    } else {
+      for (const auto& [mechanism, published_dof] : dof_of_mechanism) {
+        if (mechanism == MechanismOfFile(doc)) dof = published_dof;
+      }
+    }
+    refs.push_back({file, doc.dump(), dof});
   }
   return refs;
+}
+
+TEST(MjcfExamples, EveryExampleFileHasItsPublishedDof) {
+  const std::vector<Reference> refs = LoadReferences();
+  EXPECT_GE(refs.size(), 30u);  // the 28 published mechanisms, and two copies
+  for (const Reference& ref : refs) EXPECT_GE(ref.dof, 0) << ref.name << ": not in published.json";
 }
 
 // The realisation `export --mjcf` writes: the presentation one where it
@@ -103,11 +154,15 @@ TEST_P(MjcfReference, JointsReadBackToTheSameDoubles) {
       const std::string key = "<joint name=\"" + JointName(joint.ref) + "\"";
       const std::size_t at = xml.find(key);
       ASSERT_NE(at, std::string::npos) << key;
-      const std::size_t pos = xml.find("pos=\"", at) + 5;
-      std::istringstream numbers(xml.substr(pos, xml.find('"', pos) - pos));
-      Eigen::Vector3d read;
-      numbers >> read.x() >> read.y() >> read.z();
-      EXPECT_EQ(read, joint.axis.point) << key;  // exactly, not to a tolerance
+      const auto read = [&](const std::string& attribute) {
+        const std::size_t from = xml.find(attribute + "=\"", at) + attribute.size() + 2;
+        std::istringstream numbers(xml.substr(from, xml.find('"', from) - from));
+        Eigen::Vector3d value;
+        numbers >> value.x() >> value.y() >> value.z();
+        return value;
+      };
+      EXPECT_EQ(read("pos"), joint.axis.point) << key;  // exactly, not to a tolerance
+      EXPECT_EQ(read("axis"), joint.axis.direction) << key;
     }
   }
 }
