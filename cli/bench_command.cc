@@ -245,7 +245,7 @@ void PrintHuman(const Measured& m, const nlohmann::json& out, int threads) {
               100 * screen["decided_share"].get<double>());
   bool first = true;
   for (const auto& [name, count] : screen["undecided"].items()) {
-    std::printf("%s %s %llu", first ? " (" : ",", name.c_str(),
+    std::printf("%s%s %llu", first ? " (" : ", ", name.c_str(),
                 static_cast<unsigned long long>(count.get<std::uint64_t>()));
     first = false;
   }

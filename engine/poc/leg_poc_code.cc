@@ -241,7 +241,7 @@ LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed) {
   const Closure& stated = leg.clauses;
   for (const bool at_first : {true, false}) {
     const int end = at_first ? 0 : last;
-    if (leg.spec.joints[end] != JointType::kRevolute || !SharesAPlane(stated, end)) continue;
+    if (!SharesAPlane(stated, end)) continue;
     std::vector<Eigen::Matrix<double, 6, 1>> members;
     for (int j = 0; j < f; ++j) {
       if (j != end && !stated.Coplanar(end, j)) continue;
@@ -267,21 +267,16 @@ LegPocCode LegPocCodeOf(const ClosedLeg& leg, std::uint64_t seed) {
     plane.rotations = span.Rotations().dim();
     plane.normal_translation = translations.Contains(normal);
     plane.holds_other_end = f > 1 && stated.Coplanar(0, last);
-    // Complete: no member derived, and none meeting a joint outside the
-    // class (that joint's line would be placed by the plane too).
-    plane.complete = true;
+    // Members that meet, or (other than an end joint) are related in
+    // direction to, a joint outside the class (PlaneTwists::tied_outside).
     for (int j = 0; j < f; ++j) {
-      const bool member = j == end || stated.Coplanar(end, j);
-      if (closure.Coplanar(end, j) != member) plane.complete = false;
-      for (int k = 0; k < f && member; ++k) {
+      if (j != end && !stated.Coplanar(end, j)) continue;
+      for (int k = 0; k < f; ++k) {
         const bool outside = k != end && !stated.Coplanar(end, k);
-        if (outside && closure.CommonPoint(j, k)) plane.complete = false;
-        // The members' lines are placed in general position in the plane:
-        // a member (other than an end joint) whose direction is related to
-        // a joint outside the class is not.
-        if (outside && j != 0 && j != last &&
-            (closure.Parallel(j, k) || closure.Perpendicular(j, k))) {
-          plane.complete = false;
+        if (!outside) continue;
+        if (closure.CommonPoint(j, k) ||
+            (j != 0 && j != last && (closure.Parallel(j, k) || closure.Perpendicular(j, k)))) {
+          plane.tied_outside = true;
         }
       }
     }
@@ -357,7 +352,7 @@ LegPocKey PackLegPocCode(const LegPocCode& code) {
     put(static_cast<std::uint64_t>(plane->rotations), 2);
     put(plane->normal_translation, 1);
     put(plane->holds_other_end, 1);
-    put(plane->complete, 1);
+    put(plane->tied_outside, 1);
     put_subspace(plane->in_plane);
   }
   return key;

@@ -101,8 +101,8 @@ enum class Centre : std::uint8_t {
   kAtMeet,  ///< the meeting point of the first and last joints is one
 };
 
-/// The twists of the joints in a revolute end joint's coplanar class as the
-/// leg's clauses state it (rotations about lines of that plane,
+/// The twists of the joints in an end joint's coplanar class as the leg's
+/// clauses state it (rotations about lines of that plane,
 /// translations): the dimension of their rotation directions (0 where the
 /// end joint shares no stated plane), whether they span the translation
 /// normal to the plane, and their translations in the plane. A coplanar
@@ -111,12 +111,18 @@ struct PlaneTwists {
   int rotations = 0;
   bool normal_translation = false;
   bool holds_other_end = false;  ///< the other end joint is in the class
-  /// The leg's closure derives no further member (a line through a point of
-  /// the plane, normal to its normal), no member meets a joint outside the
-  /// class, and no member other than an end joint has its direction related
-  /// to one outside: only then do the members, placed in general position
-  /// in the plane, tell all the plane holds.
-  bool complete = false;
+  /// A member meets a joint outside the class, or a member other than an
+  /// end joint has its direction related to one outside. The first joint
+  /// then passes through a point of the arrangement plane and can join it
+  /// (Closure's LinesThroughAPointOfAPlaneJoinIt) with what the code does
+  /// not place (3-R#R*R||P; 1_|_3; 2_|_4, base coplanar); the second is not
+  /// in general position in the plane (3-R-R||P-R||P; 2#4; 2#5, platform
+  /// coplanar). The other members are placed in general position in the
+  /// plane. Members the leg's closure derives (a line through a point of
+  /// the plane, normal to its normal) are placed like the stated ones; on
+  /// the 4- and 5-joint jobs every plane that has one is also tied outside,
+  /// so that case is not yet put to the agreement test.
+  bool tied_outside = false;
   SubspaceCode in_plane;
   friend bool operator==(const PlaneTwists&, const PlaneTwists&) = default;
 };

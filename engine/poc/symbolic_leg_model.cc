@@ -115,14 +115,15 @@ std::optional<Subspace3> PlaceSubspace(const SubspaceCode& code, const Axis& fir
 namespace {
 
 // The twists of an end joint's coplanar class (PlaneTwists) in the
-// arrangement plane of normal `normal` through the end joint `end` (and
-// `other`, the other end joint, where it is in the class): lines of the
-// plane in general position, parallel to the end joint for a normal
-// translation with one rotation direction, and the coded translations in
-// the plane. nullopt where they do not come out as coded.
+// arrangement plane of normal `normal` through the end joint `end` of type
+// `end_type` (and `other`, the other end joint, where it is in the class):
+// lines of the plane in general position, a second line parallel to the one
+// rotation direction for a normal translation, and the coded translations
+// in the plane. nullopt where they do not come out as coded.
 std::optional<std::vector<Eigen::Matrix<double, 6, 1>>> PlaneMembers(
-    const PlaneTwists& plane, const Axis& end, const Axis* other, const Eigen::Vector3d& normal,
-    const Axis* first_axis, const Axis* last_axis, EndShape shape, Random& random) {
+    const PlaneTwists& plane, JointType end_type, const Axis& end, JointType other_type,
+    const Axis* other, const Eigen::Vector3d& normal, const Axis* first_axis,
+    const Axis* last_axis, EndShape shape, Random& random) {
   const Eigen::Vector3d u = normal.unitOrthogonal();
   const Eigen::Vector3d v = normal.cross(u);
   auto in_plane = [&] { return Eigen::Vector3d(random.Normal() * u + random.Normal() * v); };
@@ -130,9 +131,8 @@ std::optional<std::vector<Eigen::Matrix<double, 6, 1>>> PlaneMembers(
     const Eigen::Vector3d point = end.point + in_plane();
     return Twist(direction.normalized(), point.cross(direction.normalized()));
   };
-  std::vector<Eigen::Matrix<double, 6, 1>> members = {
-      Twist(end.direction, end.point.cross(end.direction))};
-  if (other != nullptr) members.push_back(Twist(other->direction, other->point.cross(other->direction)));
+  std::vector<Eigen::Matrix<double, 6, 1>> members = {JointTwist(end_type, end)};
+  if (other != nullptr) members.push_back(JointTwist(other_type, *other));
   auto span = [&] {
     Matrix6X matrix(6, members.size());
     for (std::size_t i = 0; i < members.size(); ++i) matrix.col(i) = members[i];
@@ -142,7 +142,15 @@ std::optional<std::vector<Eigen::Matrix<double, 6, 1>>> PlaneMembers(
     members.push_back(line(in_plane()));
   }
   if (plane.normal_translation && !span().Translations().Contains(normal)) {
-    members.push_back(line(plane.rotations == 1 ? end.direction : in_plane()));
+    // With one rotation direction, only a second line along it translates
+    // normal to the plane.
+    Eigen::Vector3d direction = in_plane();
+    if (plane.rotations == 1) {
+      for (const auto& member : members) {
+        if (member.head<3>().norm() > 0.5) direction = member.head<3>();
+      }
+    }
+    members.push_back(line(direction));
   }
   if (plane.in_plane.dim == 2) {
     members.push_back(Twist(Eigen::Vector3d::Zero(), u));
@@ -199,9 +207,16 @@ std::optional<TwistSpace> ModelLeg(const LegPocCode& code, const Subspace3& t,
   for (const auto& [plane, where] : planes) {
     const auto& [end, arrangement] = where;
     if (plane->rotations == 0 || !arrangement->normal) continue;
-    const Axis* other = plane->holds_other_end ? (end == &first ? &last : &first) : nullptr;
-    const auto members =
-        PlaneMembers(*plane, *end, other, *arrangement->normal, &first, &last, shape, random);
+    const bool at_first = end == &first;
+    // Where both end joints are in the class and both arrangements are
+    // coplanar, the two planes are one: its members are placed once.
+    if (!at_first && plane->holds_other_end && code.first_plane.rotations > 0 && base.normal) {
+      continue;
+    }
+    const Axis* other = plane->holds_other_end ? (at_first ? &last : &first) : nullptr;
+    const auto members = PlaneMembers(*plane, at_first ? ends.first : ends.last, *end,
+                                      at_first ? ends.last : ends.first, other,
+                                      *arrangement->normal, &first, &last, shape, random);
     if (!members) return std::nullopt;
     for (const auto& twist : *members) {
       if (twist.head<3>().norm() > 0.5) {

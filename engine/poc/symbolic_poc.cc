@@ -101,16 +101,25 @@ SymbolicPoc EvaluateSymbolicPoc(int legs, ArrangementPreset base, ArrangementPre
             ((other == ArrangementPreset::kParallel && ends.perpendicular) ||
              (other == ArrangementPreset::kCoplanar && ends.parallel)));
   };
-  // Under a coplanar arrangement a revolute end joint's own plane class,
-  // as the leg states it and complete, is the arrangement plane, which the
-  // code's plane twists model (PlaneMembers).
+  // Under a coplanar arrangement an end joint's own plane class, as the leg
+  // states it and not tied to joints outside (PlaneTwists::tied_outside),
+  // is the arrangement plane, which the code's plane twists model
+  // (PlaneMembers), whether or not the end joint also meets others of its
+  // leg. Concurrent end lines in one plane stay undecided. An end joint that meets others of its leg but shares
+  // no stated plane meets them at a generic point of its line, in the
+  // plane; a middle joint through it joins the plane only when normal to
+  // the plane's normal, which nothing derives unless the other end is
+  // parallel and a _|_ b: the end lines are then all normal to the shared
+  // b, which is the plane's normal, so that a middle joint normal to b lies
+  // in the plane too (3-R*R_|_R; 1_|_3, base coplanar, platform parallel).
   const auto unseen = [&](ArrangementPreset end, ArrangementPreset other, bool in_plane,
                           bool in_point, const PlaneTwists& plane) {
     if (!planar(end, other) || !(in_plane || in_point)) return false;
+    if (end != ArrangementPreset::kCoplanar) return true;
     // With the other end parallel, the plane's members take the shared
     // direction (a middle joint along it), which the plane code leaves free.
-    return !(end == ArrangementPreset::kCoplanar && other != ArrangementPreset::kParallel &&
-             !in_point && plane.rotations > 0 && plane.complete);
+    if (other == ArrangementPreset::kParallel) return in_plane || ends.perpendicular;
+    return in_plane && !(plane.rotations > 0 && !plane.tied_outside);
   };
   if (legs >= 2 &&
       (unseen(base, platform, ends.first_in_plane, ends.first_in_point, code.first_plane) ||

@@ -84,9 +84,11 @@ Agreement Compare(int max_joints) {
 TEST(SymbolicAgreement, DecidedRowsOfTheFourJointJobEqualTheTwistSpaceRoute) {
   const Agreement a = Compare(4);
   EXPECT_EQ(a.disagreeing, 0u) << "first: " << a.first_disagreement;
-  // Measured when the route landed (2026-12-25): 48 325 of 60 311 decided.
+  // Measured 2026-12-25 with the plane codes of prismatic end joints and of
+  // end joints that meet others of their leg: 51 894 of 60 311 decided
+  // (48 325 when the route landed).
   EXPECT_EQ(a.valid, 60311u);
-  EXPECT_GE(a.decided, 48325u);
+  EXPECT_GE(a.decided, 51894u);
 }
 
 TEST(SymbolicAgreement, DecidedRowsOfTheFiveJointJobEqualTheTwistSpaceRoute) {
@@ -95,9 +97,9 @@ TEST(SymbolicAgreement, DecidedRowsOfTheFiveJointJobEqualTheTwistSpaceRoute) {
   }
   const Agreement a = Compare(5);
   EXPECT_EQ(a.disagreeing, 0u) << "first: " << a.first_disagreement;
-  // Measured when the route landed (2026-12-25): 758 127 of 967 125.
+  // Measured 2026-12-25: 805 489 of 967 125 (758 127 when the route landed).
   EXPECT_EQ(a.valid, 967125u);
-  EXPECT_GE(a.decided, 758127u);
+  EXPECT_GE(a.decided, 805489u);
 }
 
 }  // namespace
