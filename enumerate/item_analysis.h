@@ -40,8 +40,9 @@ enum class Outcome : std::uint8_t {
   kAnalysed,
   kInvalid,  ///< the presets contradict the legs, or no geometry exists
   kEmpty,    ///< the index holds no candidate
-  /// Dropped by the symbolic screen before any realisation: decided as a
-  /// first-order motion other than the target (pipeline.h, ScreenUse).
+  /// Dropped by the symbolic screen before any realisation: its first-order
+  /// POC decided with fewer translations or rotations than the target
+  /// (pipeline.h, ScreenUse::kDrop).
   kScreened,
 };
 

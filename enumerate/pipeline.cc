@@ -73,10 +73,10 @@ AnalysedItem Process(const WorkItem& item, const LegTable& table, const Pipeline
   return out;
 }
 
-// Drops the invalid, empty and duplicate items of a batch, in order, and with
-// a target the rows of another first-order motion. Groups
-// never straddle a batch boundary (kGroupAlignment), so the seen-set is
-// per group and memory stays flat.
+// Drops the invalid, empty, screened and duplicate items of a batch, in
+// order, and with a target the rows of another motion. Groups never
+// straddle a batch boundary (kGroupAlignment), so the seen-set is per group
+// and memory stays flat.
 class Deduplicator {
  public:
   explicit Deduplicator(std::optional<MotionTarget> target) : target_(target) {}

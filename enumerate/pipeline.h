@@ -109,9 +109,10 @@ struct PipelineSummary {
   /// analysed to tell them).
   std::uint64_t other_motion = 0;
   std::uint64_t screened = 0;
-  /// ScreenUse::kCompare: stored rows the screen decided, those whose
-  /// figures differ from the twist-space route's (dof, t, r at first order,
-  /// each loop's xi, overconstraints), and the first of them.
+  /// ScreenUse::kCompare: analysed rows (duplicates left out; with a
+  /// target, those of another motion included) that the screen decided,
+  /// those whose figures differ from the twist-space route's (dof, t, r at
+  /// first order, each loop's xi, overconstraints), and the first of them.
   std::uint64_t screen_compared = 0;
   std::uint64_t screen_disagreements = 0;
   std::optional<std::uint64_t> first_disagreement;
