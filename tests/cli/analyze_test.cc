@@ -300,7 +300,7 @@ TEST(AnalyzeActuation, TriceptListsItsSchemesBestFirst) {
 }
 
 TEST(AnalyzeActuation, BadDrivenJointsAreOneLineErrorsWithStatusTwo) {
-  for (const std::string& actuated :
+  for (const std::string actuated :
        {"L4.J1", "L1.J9", "L1.J1,L1.J1", "1/1", "x", "L1.J1;L2.J1"}) {
     const auto result = testing::RunPocsynth("analyze --leg 'R||R||R' --legs 3 --base parallel "
                                              "--platform parallel --actuated " +
