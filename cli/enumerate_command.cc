@@ -184,8 +184,8 @@ std::string ParametersJson(const EnumerateOptions& options, const Job& job) {
 
 // The final summary: counts, rows by finite-mobility class and by
 // actuation, and mechanisms by POC label.
-void PrintSummary(const EnumerateOptions& options, const enumerate::JobLegs& legs,
-                  const enumerate::PipelineSummary& summary, double seconds, int threads,
+void PrintSummary(const EnumerateOptions& options, const Job& job, const enumerate::JobLegs& legs,
+                  const enumerate::PipelineSummary& summary, double seconds,
                   catalog::CatalogueWriter& writer) {
   std::map<int, int> legs_by_joints;
   for (const auto& leg : legs.generated) ++legs_by_joints[leg.joint_count];
@@ -202,12 +202,9 @@ void PrintSummary(const EnumerateOptions& options, const enumerate::JobLegs& leg
               static_cast<unsigned long long>(summary.stored),
               static_cast<unsigned long long>(summary.duplicates),
               static_cast<unsigned long long>(summary.invalid),
-              static_cast<unsigned long long>(summary.verified), seconds, threads);
-  if (!options.target.empty()) {
-    const std::string target = [&] {
-      const catalog::MotionType motion = catalog::ParseMotionLabel(options.target);
-      return catalog::FormatMotionLabel(motion.t, motion.r);
-    }();
+              static_cast<unsigned long long>(summary.verified), seconds, job.threads);
+  if (job.target) {
+    const std::string target = catalog::FormatMotionLabel(job.target->first, job.target->second);
     std::printf("this run by the target %s: %llu stored (their platform motion is %s), %llu of "
                 "another motion not stored, %llu dropped by the symbolic screen before any "
                 "realisation (their first-order POC, decided from the leg codes, has fewer "
@@ -341,7 +338,7 @@ int Enumerate(const EnumerateOptions& options) {
     return 130;
   }
   writer.FinishRun(catalog::RunStatus::kFinished);
-  PrintSummary(options, legs, summary, seconds, job.threads, writer);
+  PrintSummary(options, job, legs, summary, seconds, writer);
   return 0;
 }
 
